@@ -1,0 +1,175 @@
+"""The ``tilldyn`` command: the paper's figures, runs of any scenario, and the presets."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from tilldyn import __version__, presets, units
+from tilldyn.errors import InputError, TilldynError, closest, one_of
+
+_NONE_MEANS = {"t_start": "never moves", "t_cutoff": "not cut off", "t_stop": "never stops",
+               "stop_time": "never stops", "stop_distance": "never stops"}
+
+
+class _Time(click.ParamType):
+    """A time with a unit (``"20 s"``, ``"1 min"``); a bare number is seconds."""
+
+    name = "TIME"
+
+    def convert(self, value, param, ctx):
+        text = value if any(c.isalpha() for c in str(value)) else f"{value} s"
+        try:
+            return units.to_si(text, units.TIME)
+        except ValueError as error:
+            self.fail(str(error), param, ctx)
+
+
+def _metrics_table(title: str, columns: dict[str, dict]):
+    """A rich table: one row per metric, one column per run."""
+    from rich.table import Table
+
+    from tilldyn.metrics import units_of
+
+    first = next(iter(columns.values()))
+    table = Table(title=title, title_justify="left")
+    table.add_column("metric")
+    table.add_column("unit")
+    for label in columns:
+        table.add_column(label, justify="right")
+    unit_of = units_of([k.removeprefix("energy_") for k in first if k.startswith("energy_")])
+    for key in first:
+        cells = [columns[label].get(key) for label in columns]
+        table.add_row(key, unit_of.get(key, ""),
+                      *(_NONE_MEANS.get(key, "-") if c is None else f"{c:.6g}" for c in cells))
+    return table
+
+
+def _print(*renderables) -> None:
+    from rich.console import Console
+
+    console = Console(width=max(100, Console().width))
+    for item in renderables:
+        console.print(item)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="tilldyn")
+def cli():
+    """Simulate an agricultural aggregate from rest, through work, to rest again."""
+
+
+_out = click.option("--out", "out", required=True, type=click.Path(path_type=Path),
+                    help="Folder for the outputs (created if missing).")
+_force = click.option("--force", is_flag=True,
+                      help="Replace tilldyn's output files if they exist in --out.")
+_steps = click.option("--steps", type=click.IntRange(min=1), default=None,
+                      help="Number N of RK4 steps over [0, t_end] (default: the scenario's).")
+_thin = click.option("--thin", type=click.IntRange(min=1), default=None,
+                     help="Keep every K-th step in the CSV and figures (default: the scenario's).")
+
+
+@cli.command()
+@_out
+@_force
+@_steps
+@_thin
+def paper(out, force, steps, thin):
+    """Reproduce the paper's Figs. 1-3: each preset in its classic and modified variant.
+
+    Writes fig1.png, fig2.png, fig3.png, one CSV per case and variant, and summary.json.
+    """
+    from tilldyn.io.output import Outputs, write_csv, write_figure, write_json
+    from tilldyn.paper import FIGURES, csv_name, figures, output_names, run_paper
+
+    outputs = Outputs(out, output_names(), force)
+    results = run_paper(steps=steps, thin=thin)
+    with outputs:
+        for fig, figure in figures(results).items():
+            write_figure(outputs.path(f"{fig}.png"), figure)
+        for preset, runs in results.items():
+            for variant, result in runs.items():
+                write_csv(outputs.path(csv_name(preset, variant)), result.columns())
+        write_json(outputs.path("summary.json"),
+                   {preset: {v: r.summary() for v, r in runs.items()}
+                    for preset, runs in results.items()})
+    _print(*(_metrics_table(f"{fig}: {preset}",
+                            {v: r.metrics for v, r in results[preset].items()})
+             for fig, preset in FIGURES.items()),
+           f"Wrote {len(output_names())} files to {out}")
+
+
+@cli.command()
+@click.argument("scenario")
+@_out
+@click.option("--variant", default=None,
+              help="classic, modified or smooth (default: the scenario's).")
+@_steps
+@click.option("--t-end", "t_end", type=_Time(), default=None,
+              help="End time, e.g. '20 s' (a bare number is seconds; default: the scenario's).")
+@_thin
+@_force
+def run(scenario, out, variant, steps, t_end, thin, force):
+    """Simulate SCENARIO (a TOML file or a preset name) and write its outputs to --out.
+
+    Writes timeseries.csv (t,x,v,a,traction,resistance, then one column per term, SI units),
+    summary.json and plot.png.
+    """
+    from tilldyn.io.output import Outputs, write_figure, write_json
+    from tilldyn.scenario import load
+    from tilldyn.simulate import simulate
+
+    loaded = load(scenario)
+    outputs = Outputs(out, ["timeseries.csv", "summary.json", "plot.png"], force)
+    result = simulate(loaded, variant=variant, steps=steps, t_end=t_end, thin=thin)
+    with outputs:
+        result.to_csv(outputs.path("timeseries.csv"))
+        write_json(outputs.path("summary.json"), result.summary())
+        write_figure(outputs.path("plot.png"), result.plot())
+    _print(_metrics_table(f"{loaded.title} ({result.variant})", {result.variant: result.metrics}),
+           f"Wrote timeseries.csv, summary.json and plot.png to {out}")
+
+
+@cli.command(name="presets")
+def list_presets():
+    """List the built-in scenarios."""
+    from tilldyn.scenario import load
+
+    for name in presets.names():
+        click.echo(f"{name:20s} {load(name).title}")
+
+
+@cli.command()
+@click.argument("name")
+def show(name):
+    """Print preset NAME's TOML, ready to copy and edit."""
+    if name not in presets.names():
+        raise InputError(f"no preset named {name!r}{closest(name, presets.names())}; "
+                         f"presets are {one_of(presets.names())}")
+    click.echo(presets.text(name), nl=False)
+
+
+def main(argv=None) -> int:
+    """Run the command line; every error is one line on stderr and a non-zero status."""
+    try:
+        cli.main(args=argv, prog_name="tilldyn", standalone_mode=False)
+    except click.UsageError as error:
+        where = error.ctx.command_path if error.ctx else "tilldyn"
+        message = " ".join(error.format_message().split())
+        click.echo(f"{where}: error: {message} (see '{where} --help')", err=True)
+        return 2
+    except TilldynError as error:
+        click.echo(f"tilldyn: error: {error}", err=True)
+        return error.exit_code
+    except click.exceptions.Exit as done:
+        return done.exit_code
+    except click.Abort:
+        click.echo("tilldyn: interrupted", err=True)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,99 @@
+"""Resistance and traction forces of the compiled core, as functions of plain floats [SI].
+
+These take scalars only: numba reference-counts every array handed to a function, which cost
+more than the force itself, so the loops over terms live in the integrator (``rk4``).
+
+Notes
+-----
+A term set is held as arrays: ``C[n]`` static magnitudes [N]; ``variant[n]`` variant codes;
+``v_s[n]`` smooth speed scales [m/s]; dynamic parts ``first[i]:first[i + 1]`` of flat arrays
+``c`` [N (s/m)^p], ``p`` [-] and ``kind`` (``codes.LITERAL`` or ``ODD``).
+"""
+
+import math
+
+from numba import njit
+
+from tilldyn.core import codes
+
+
+@njit(cache=True)
+def static_part(v, C, variant, v_s):
+    """The static part of a term at speed `v` [N] (DESIGN.md variants table).
+
+    ``classic``: C; ``modified``: C H(v) with H(0) = 0 (paper eqs. 5, 7, 10);
+    ``smooth``: C tanh(v / v_s).
+    """
+    if variant == codes.CLASSIC:
+        return C
+    if variant == codes.MODIFIED:
+        return C if v > 0.0 else 0.0
+    u = v / v_s
+    # tanh(u) = u to double precision here; it also spares tanh the subnormal speeds of a
+    # smooth stop, which it takes a hundred times longer over.
+    return C * (u if abs(u) < 1e-8 else math.tanh(u))
+
+
+@njit(cache=True)
+def power_of_speed(v, p, kind):
+    """``v**p`` as a dynamic part uses it [(m/s)^p]; the common powers 1 and 2 without ``pow``."""
+    if p == 1.0:
+        return v
+    if p == 2.0:
+        return v * v if kind == codes.LITERAL else v * abs(v)
+    if kind == codes.LITERAL:
+        return v**p
+    return math.copysign(abs(v) ** p, v)
+
+
+@njit(cache=True)
+def relay(t, x, v, alpha, beta, gamma, v_min, t_max, c, L, R_s):
+    """The paper's relay traction law F_t [N], eqs. (11)-(12).
+
+    Zero once ``x > L``; else ``alpha R_s t`` while ``v <= v_min``;
+    ``(1 + beta sin(2 pi gamma t)) R_s`` while ``v > v_min`` and ``t < c t_max``; else zero.
+    """
+    if x > L:
+        return 0.0
+    if v <= v_min:
+        return alpha * R_s * t
+    if t < c * t_max:
+        return (1.0 + beta * math.sin(2.0 * math.pi * gamma * t)) * R_s
+    return 0.0
+
+
+@njit(cache=True)
+def law_force(law, t, x, v, q0, q1, q2, q3, q4, q5, q6, q7):
+    """Traction F_t(t, x, v) [N] of a law given by parameters alone (all but ``SERIES``).
+
+    ``RELAY``: ``q = (alpha, beta, gamma, v_min, t_max, c, L, R_s)``;
+    ``CONSTANT``: ``(F, until)``; ``RAMP``: ``(hold, ramp_time, until)``.
+    """
+    if law == codes.RELAY:
+        return relay(t, x, v, q0, q1, q2, q3, q4, q5, q6, q7)
+    if law == codes.CONSTANT:
+        return q0 if t < q1 else 0.0
+    # codes.RAMP
+    if t >= q2:
+        return 0.0
+    return q0 * min(t / q1, 1.0)
+
+
+@njit(cache=True)
+def interpolate(t, knot, times, values):
+    """Linear interpolation at `t` from a search start `knot`; end values held outside.
+
+    Returns ``(value, knot)`` with ``times[knot] <= t < times[knot + 1]`` where inside, so a
+    caller marching in time finds each next interval in a step or two.
+    """
+    last = times.shape[0] - 1
+    while knot > 0 and t < times[knot]:
+        knot -= 1
+    while knot < last - 1 and t >= times[knot + 1]:
+        knot += 1
+    if t <= times[0]:
+        return values[0], knot
+    if t >= times[last]:
+        return values[last], knot
+    w = (t - times[knot]) / (times[knot + 1] - times[knot])
+    return values[knot] + w * (values[knot + 1] - values[knot]), knot

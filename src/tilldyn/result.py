@@ -1,0 +1,95 @@
+"""The result of a run: trajectory, forces and summary metrics, with their writers."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from tilldyn.metrics import units_of
+
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+    from tilldyn.scenario import Scenario
+
+CSV_UNITS = {"t": "s", "x": "m", "v": "m/s", "a": "m/s^2", "traction": "N", "resistance": "N"}
+"""Units of the leading ``timeseries.csv`` columns; each term's column is in N."""
+
+
+@dataclass(frozen=True, eq=False)
+class Result:
+    """A simulated run.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    variant : str
+    steps : int
+        Number of RK4 steps.
+    t_end : float
+        End time [s].
+    t, x, v, a : ndarray
+        Time [s], position [m], speed [m/s], acceleration [m/s^2] (thinned as asked).
+    traction, resistance : ndarray
+        Traction F_t and total resistance R [N].
+    forces : dict of str to ndarray
+        Each resistance term's force [N], by term name.
+    metrics : dict of str to float or None
+        See ``tilldyn.metrics.METRICS``; from every step, whatever the thinning.
+    """
+
+    scenario: "Scenario"
+    variant: str
+    steps: int
+    t_end: float
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    traction: np.ndarray
+    resistance: np.ndarray
+    forces: dict[str, np.ndarray]
+    metrics: dict[str, float | None] = field(repr=False)
+
+    @property
+    def h(self) -> float:
+        """The RK4 step [s]."""
+        return self.t_end / self.steps
+
+    def summary(self) -> dict:
+        """The run's description and metrics, as ``summary.json`` holds them."""
+        return {
+            "title": self.scenario.title,
+            "source": self.scenario.source,
+            "variant": self.variant,
+            "solver": "rk4",
+            "steps": self.steps,
+            "t_end": self.t_end,
+            "h": self.h,
+            "metrics": dict(self.metrics),
+            "units": units_of(self.forces),
+        }
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """The columns of ``timeseries.csv``, in order."""
+        base = {"t": self.t, "x": self.x, "v": self.v, "a": self.a,
+                "traction": self.traction, "resistance": self.resistance}
+        return {**base, **self.forces}
+
+    def to_csv(self, path: str | Path) -> None:
+        """Write the trajectory as CSV, header ``t,x,v,a,traction,resistance,<terms>``.
+
+        Units: SI (``CSV_UNITS``; terms in N). The file is written whole or not at all.
+        """
+        from tilldyn.io.output import write_csv
+
+        write_csv(Path(path), self.columns())
+
+    def plot(self) -> "Figure":
+        """Space, speed and forces against time, as a matplotlib Figure (not shown)."""
+        from tilldyn.plot import plot_run
+
+        return plot_run(self)

@@ -1,0 +1,231 @@
+"""Scenario files: TOML with units, validated and converted to SI once, at load.
+
+A scenario names the aggregate, its resistance terms, the driver's traction law and how to
+simulate it. ``docs/scenario-reference.md`` documents every field.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
+
+from tilldyn import presets, units
+from tilldyn.control import LAWS, TractionLaw
+from tilldyn.errors import InputError, closest, one_of
+from tilldyn.fields import Quantity, Section
+from tilldyn.models import MODELS, ResistanceModel, Term, get_variant
+
+
+class Aggregate(Section):
+    """The aggregate as a material point (paper eqs. 1, 8).
+
+    Attributes
+    ----------
+    M : float
+        Tractor mass [kg], > 0.
+    m : float
+        Implement (or trailer) mass [kg], >= 0.
+    g : float
+        Gravitational acceleration [m/s^2]; 9.81 by default, the paper's value.
+    """
+
+    M: Quantity(units.MASS, gt=0.0)
+    m: Quantity(units.MASS, ge=0.0) = 0.0
+    g: Quantity(units.ACCELERATION, gt=0.0) = 9.81
+
+
+class Simulation(Section):
+    """How to integrate the scenario.
+
+    Attributes
+    ----------
+    variant : str
+        How static resistance parts act: ``classic``, ``modified`` or ``smooth``.
+    steps : int
+        Number N of constant RK4 steps over ``[0, t_end]`` (the paper: 140000).
+    t_end : float
+        End time [s].
+    thin : int
+        Keep every `thin`-th step in the output trajectory; the step itself is unchanged.
+    smooth_speed : float
+        Speed scale ``v_s`` of the ``smooth`` variant [m/s].
+    """
+
+    variant: str = "modified"
+    steps: int = 140_000
+    t_end: Quantity(units.TIME, gt=0.0) = 14.0
+    thin: int = 1
+    smooth_speed: Quantity(units.SPEED, gt=0.0) = 0.01
+
+    @field_validator("variant")
+    @classmethod
+    def _known_variant(cls, value):
+        get_variant(value)
+        return value
+
+    @field_validator("steps", "thin", mode="before")
+    @classmethod
+    def _positive_count(cls, value):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"expected a whole number of at least 1, got {value!r}")
+        return value
+
+
+class Scenario(BaseModel):
+    """A validated scenario, every value in SI units. Build one with :func:`tilldyn.load`.
+
+    Attributes
+    ----------
+    title : str
+        A one-line title.
+    aggregate : Aggregate
+    resistance : tuple of ResistanceModel
+        The resistance terms, summed.
+    traction : TractionLaw
+    simulation : Simulation
+    source : str
+        Where it was read from: a path, or ``preset:<name>``.
+    """
+
+    model_config = ConfigDict(frozen=True, arbitrary_types_allowed=True)
+
+    title: str
+    aggregate: Aggregate
+    resistance: tuple[ResistanceModel, ...]
+    traction: TractionLaw
+    simulation: Simulation
+    source: str = "<memory>"
+
+    def terms(self) -> list[Term]:
+        """The resistance terms for this aggregate, in file order."""
+        a = self.aggregate
+        return [model.term(a.M, a.m, a.g) for model in self.resistance]
+
+
+_SECTIONS = {"title", "aggregate", "resistance", "traction", "simulation"}
+
+
+def load(source: str | Path) -> Scenario:
+    """Load a scenario from a TOML file or a built-in preset.
+
+    Parameters
+    ----------
+    source : str or Path
+        A path to a ``.toml`` file, or a preset name (``tilldyn presets`` lists them).
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    InputError
+        One line naming the file, the field and what would be right.
+    """
+    path = Path(source)
+    if path.is_file():
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as error:
+            raise InputError(f"{path}: cannot read it as text ({error})") from None
+        return loads(text, where=str(path), base=path.parent)
+    name = str(source)
+    if name in presets.names():
+        return loads(presets.text(name), where=f"preset:{name}", base=Path("."))
+    if path.suffix == ".toml" or path.parent != Path("."):
+        raise InputError(f"{path}: no such file")
+    raise InputError(
+        f"no scenario file or preset named {name!r}{closest(name, presets.names())}; "
+        f"presets are {one_of(presets.names())}"
+    )
+
+
+def loads(text: str, where: str = "<string>", base: Path = Path(".")) -> Scenario:
+    """Load a scenario from TOML text; `where` names it in messages, `base` anchors relative paths."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise InputError(f"{where}: not a valid TOML file ({error})") from None
+    for key in data:
+        if key not in _SECTIONS:
+            raise InputError(f"{where}: unknown field {key!r}{closest(key, _SECTIONS)}; "
+                             f"a scenario has {one_of(_SECTIONS)}")
+    for key in ("title", "aggregate", "resistance", "traction"):
+        if key not in data:
+            raise InputError(f"{where}: missing {_table_name(key)}; see 'tilldyn show paper-vehicle'")
+    if not isinstance(data["title"], str):
+        raise InputError(f"{where}: title: expected text such as \"my tractor\"")
+    for key in ("aggregate", "traction", "simulation"):
+        if key in data and not isinstance(data[key], dict):
+            raise InputError(f"{where}: {key}: expected a table [{key}]")
+    resistance = data["resistance"]
+    if not isinstance(resistance, list) or not all(isinstance(r, dict) for r in resistance):
+        raise InputError(f"{where}: resistance: expected tables [[resistance]], one per term")
+    context = {"base": str(base)}
+    models = tuple(
+        _validate(_pick(MODELS, entry, "model", f"{where}: [[resistance]] #{i}"), entry,
+                  f"{where}: [[resistance]] #{i}", context)
+        for i, entry in enumerate(resistance, start=1)
+    )
+    labels = [model.name or model.key for model in models]
+    for label in labels:
+        if labels.count(label) > 1:
+            raise InputError(f"{where}: [[resistance]]: two terms are called {label!r}; "
+                             "give each a distinct name = \"...\"")
+    law_cls = _pick(LAWS, data["traction"], "law", f"{where}: [traction]")
+    return Scenario(
+        title=data["title"],
+        aggregate=_validate(Aggregate, data["aggregate"], f"{where}: [aggregate]", context),
+        resistance=models,
+        traction=_validate(law_cls, data["traction"], f"{where}: [traction]", context),
+        simulation=_validate(Simulation, data.get("simulation", {}), f"{where}: [simulation]",
+                             context),
+        source=where,
+    )
+
+
+def _table_name(key: str) -> str:
+    return {"title": "title = \"...\"", "resistance": "[[resistance]]"}.get(key, f"[{key}]")
+
+
+def _pick(registry: dict[str, type], entry: dict, field: str, where: str) -> type:
+    """The class that `entry`'s `field` names in `registry`."""
+    name = entry.get(field)
+    if name is None:
+        raise InputError(f"{where}: missing {field}; choose {one_of(registry)}")
+    if name not in registry:
+        raise InputError(f"{where}: {field}: unknown {field} {name!r}{closest(name, registry)}; "
+                         f"choose {one_of(registry)}")
+    return registry[name]
+
+
+def _validate(cls: type[Section], data: dict[str, Any], where: str, context: dict) -> Section:
+    """Validate one table, turning the first error into one line that says what would be right."""
+    try:
+        return cls.model_validate(data, context=context)
+    except ValidationError as error:
+        first = error.errors()[0]
+        raise InputError(f"{where} {_describe(cls, first)}") from None
+
+
+def _describe(cls: type[Section], error: dict) -> str:
+    """One line for one pydantic error of a table of class `cls`."""
+    loc = [str(part) for part in error["loc"]]
+    field = loc[0] if loc else ""
+    kind = error["type"]
+    fields = [name for name in cls.model_fields if name not in ("key", "code")]
+    if kind == "extra_forbidden":
+        return f"{field}: unknown field{closest(field, fields)}; fields here are {one_of(fields)}"
+    if kind == "missing":
+        dim = cls.dims().get(field)
+        hint = f"; expected a {dim.label} such as '{dim.example}'" if dim else ""
+        return f"{field}: missing value{hint}"
+    message = error["msg"].removeprefix("Value error, ")
+    if field and not loc[1:]:
+        return f"{field}: {message}"
+    if field:
+        return f"{'.'.join(loc)}: {message}"
+    return message

@@ -1,0 +1,62 @@
+"""A scenario compiled to plain numbers for the core: term arrays, a law code, parameters."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tilldyn.core import codes
+from tilldyn.models import get_variant
+
+
+@dataclass(frozen=True)
+class System:
+    """The equation of motion ``mass * a = F_t(t, x, v) - sum_i R_i(v)`` as arrays (paper eq. 8).
+
+    Attributes
+    ----------
+    mass : float
+        ``M + m`` [kg].
+    names : tuple of str
+        The terms' labels, in order.
+    law : tuple
+        ``(code, q, series_t, series_f)``, see ``core.rk4.integrate``.
+    terms : tuple of ndarray
+        ``(C, variant, v_s, first, c, p, kind)``, see ``core.forces``.
+    """
+
+    mass: float
+    names: tuple[str, ...]
+    law: tuple
+    terms: tuple
+
+    @classmethod
+    def build(cls, scenario, variant: str) -> "System":
+        """Compile `scenario` with `variant` for every term that does not name its own."""
+        terms = scenario.terms()
+        n = len(terms)
+        C = np.array([term.C for term in terms], dtype=float)
+        code = np.zeros(n, dtype=np.int64)
+        v_s = np.ones(n)
+        first = np.zeros(n + 1, dtype=np.int64)
+        c, p, kind = [], [], []
+        for i, term in enumerate(terms):
+            chosen = get_variant(term.variant or variant)
+            code[i] = chosen.code
+            v_s[i] = term.smooth_speed or scenario.simulation.smooth_speed
+            for coefficient, power in term.dynamic:
+                c.append(coefficient)
+                p.append(power)
+                # A non-integer power of a negative speed is not real: it opposes motion.
+                kind.append(codes.ODD if chosen.odd or power != int(power) else codes.LITERAL)
+            first[i + 1] = len(c)
+        dynamic = (np.array(c + [0.0]), np.array(p + [1.0]), np.array(kind + [0], dtype=np.int64))
+        law, q, series_t, series_f = scenario.traction.compile()
+        aggregate = scenario.aggregate
+        return cls(
+            mass=aggregate.M + aggregate.m,
+            names=tuple(term.name for term in terms),
+            law=(law, q, series_t, series_f),
+            terms=(C, code, v_s, first, *dynamic),
+        )
