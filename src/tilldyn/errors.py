@@ -35,7 +35,11 @@ def closest(name: str, choices) -> str:
     """
     import difflib
 
-    match = difflib.get_close_matches(str(name), list(choices), n=1, cutoff=0.6)
+    name, choices = str(name), list(choices)
+    match = difflib.get_close_matches(name, choices, n=1, cutoff=0.6)
+    # Short names ('M', 'L') are too short for similarity; a name they begin is close.
+    match = match or sorted((c for c in choices if name.startswith(c)), key=len)[-1:]
+    match = match or [c for c in choices if c.lower() == name.lower()]
     return f"; did you mean '{match[0]}'?" if match else ""
 
 

@@ -167,7 +167,7 @@ def loads(text: str, where: str = "<string>", base: Path = Path(".")) -> Scenari
     context = {"base": str(base)}
     models = tuple(
         _validate(_pick(MODELS, entry, "model", f"{where}: [[resistance]] #{i}"), entry,
-                  f"{where}: [[resistance]] #{i}", context)
+                  f"{where}: [[resistance]] #{i} ({entry['model']})", context)
         for i, entry in enumerate(resistance, start=1)
     )
     labels = [model.name or model.key for model in models]
@@ -207,7 +207,8 @@ def _validate(cls: type[Section], data: dict[str, Any], where: str, context: dic
     try:
         return cls.model_validate(data, context=context)
     except ValidationError as error:
-        first = error.errors()[0]
+        # A misspelt field is also a missing one: name the misspelling, it is the cause.
+        first = min(error.errors(), key=lambda e: e["type"] != "extra_forbidden")
         raise InputError(f"{where} {_describe(cls, first)}") from None
 
 

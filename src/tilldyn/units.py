@@ -11,7 +11,7 @@ import math
 import re
 from dataclasses import dataclass
 
-_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d)")
+_NUMBER = re.compile(r"^\s*[-+]?(\d|\.\d|nan|inf)", re.IGNORECASE)
 
 
 @functools.cache
