@@ -1,0 +1,56 @@
+"""The way through: one compiled kernel for every scenario, thinning, overrides, bad arguments."""
+
+import numpy as np
+import pytest
+
+from tests.conftest import minimal
+from tilldyn import InputError, load, simulate
+from tilldyn.core.rk4 import integrate
+
+
+def test_every_variant_and_law_runs_through_one_compiled_kernel():
+    friction = '[[resistance]]\nmodel = "tyre_friction"\nphi = 0.3'
+    for preset in ("paper-vehicle", "paper-goriachkin", "paper-statistical"):
+        for variant in ("classic", "modified", "smooth"):
+            simulate(load(preset), variant=variant, steps=1400)
+    for law in ('law = "constant"\nF = "5 kN"', 'law = "ramp"\nhold = "5 kN"\nramp_time = "1 s"'):
+        simulate(minimal(friction, law))
+    assert len(integrate.signatures) == 1
+
+
+def test_thinning_keeps_the_step_and_the_last_state():
+    full = simulate(load("paper-goriachkin"), steps=14_000, thin=1)
+    thin = simulate(load("paper-goriachkin"), steps=14_000, thin=3)
+    assert len(thin.t) == 14_000 // 3 + 2  # every third step, and the last
+    for name in ("t", "x", "v", "a", "traction", "resistance"):
+        np.testing.assert_array_equal(getattr(thin, name)[:-1], getattr(full, name)[::3])
+        assert getattr(thin, name)[-1] == getattr(full, name)[-1]
+    assert thin.metrics == full.metrics  # metrics always use every step
+
+
+def test_arguments_override_the_scenario():
+    result = simulate(load("paper-vehicle"), variant="classic", steps=2000, t_end=5.0, thin=4)
+    assert (result.variant, result.steps, result.t_end, result.h) == ("classic", 2000, 5.0, 0.0025)
+    assert result.t[-1] == pytest.approx(5.0)
+    summary = result.summary()
+    assert (summary["variant"], summary["steps"], summary["solver"]) == ("classic", 2000, "rk4")
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(variant="exakt"), r"unknown variant 'exakt'; choose classic, modified or smooth"),
+    (dict(steps=0), r"steps: expected a whole number of at least 1, got 0"),
+    (dict(steps=2.5), r"steps: expected a whole number"),
+    (dict(t_end=-1.0), r"t_end: expected a finite time > 0 s"),
+    (dict(t_end=float("inf")), r"t_end: expected a finite time > 0 s"),
+    (dict(thin=0), r"thin: expected a whole number"),
+])
+def test_bad_arguments(kwargs, message):
+    with pytest.raises(InputError, match=message):
+        simulate(load("paper-vehicle"), **kwargs)
+
+
+def test_acceleration_is_the_equation_of_motion_at_each_state():
+    result = simulate(load("paper-statistical"), variant="classic", steps=14_000)
+    np.testing.assert_allclose(result.a * 3310.0, result.traction - result.resistance,
+                               rtol=1e-12, atol=1e-8)
+    np.testing.assert_allclose(sum(result.forces.values()), result.resistance, rtol=1e-15)
