@@ -14,8 +14,8 @@ C and numba batches alternate within one run, so that drift on a shared machine 
 alike; medians are compared. The three must agree on the final state to 1e-9 relative, or the
 comparison is of different loops and the script stops.
 
-Targets: median numba / C <= 1.5; median plain Python / numba >= 50. The exit status is
-non-zero when either is missed.
+Targets: median numba / C <= 1.5; median plain Python / numba >= 50. The exit status is 1
+when either is missed, 2 when the versions disagree or cannot be built.
 
 Usage: ``python benchmarks/bench_kernel.py [--repeats 5] [--rounds 6] [--python-repeats 3]``
 """
@@ -54,6 +54,33 @@ TOLERANCE = 1e-9  # relative agreement of the final states
 _WORKER_FLAG = "--plain-python-worker"
 
 
+def fail(message: str):
+    """Stop with exit status 2: the comparison itself is broken, not merely slow."""
+    print(f"FAIL: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def run(argv: list[str], **kwargs) -> str:
+    """Run `argv` to completion; its standard output. Stops, showing its errors, if it fails."""
+    done = subprocess.run(argv, capture_output=True, text=True, **kwargs)
+    if done.returncode != 0:
+        fail(f"{' '.join(argv)} exited with {done.returncode}:\n{done.stderr}")
+    return done.stdout
+
+
+def pin_to_one_cpu() -> int | None:
+    """Pin this process, and so every child it starts, to one CPU; that CPU, or None.
+
+    On a shared machine two cores can be loaded differently: C and numba should meet the same
+    one.
+    """
+    if not hasattr(os, "sched_setaffinity"):
+        return None
+    cpu = min(os.sched_getaffinity(0))
+    os.sched_setaffinity(0, {cpu})
+    return cpu
+
+
 def build_case():
     """The kernel's arguments for the case, and the system they came from.
 
@@ -78,8 +105,8 @@ def c_arguments(system: System) -> list[str]:
     shape_ok = (law == codes.RELAY and len(C) == 2 and list(variant) == [codes.MODIFIED] * 2
                 and list(first) == [0, 0, 1] and p[0] == 2.0 and kind[0] == codes.LITERAL)
     if not shape_ok:
-        sys.exit(f"FAIL: {PRESET}/{VARIANT} is no longer the case baseline_rk4.c hard-codes: "
-                 f"law {law}, terms {system.terms}")
+        fail(f"{PRESET}/{VARIANT} is no longer the case baseline_rk4.c hard-codes: "
+             f"law {law}, terms {system.terms}")
     numbers = [T_END / STEPS, STEPS, system.mass, *q, C[0], C[1], c[0]]
     return [repr(float(n)) if not isinstance(n, int) else str(n) for n in numbers]
 
@@ -87,9 +114,9 @@ def c_arguments(system: System) -> list[str]:
 def compile_baseline(directory: Path) -> Path:
     """Compile ``baseline_rk4.c`` with ``gcc -O2`` into `directory`; the executable's path."""
     if shutil.which("gcc") is None:
-        sys.exit("FAIL: gcc not found; the C baseline needs it")
+        fail("gcc not found; the C baseline needs it")
     exe = directory / "baseline_rk4"
-    subprocess.run(["gcc", "-O2", "-o", str(exe), str(C_SOURCE), "-lm"], check=True)
+    run(["gcc", "-O2", "-o", str(exe), str(C_SOURCE), "-lm"])
     return exe
 
 
@@ -102,8 +129,7 @@ def run_c(exe: Path, numbers: list[str], repeats: int) -> dict:
         ``times`` [s], final ``x`` [m] and ``v`` [m/s], ``energy`` [J] and ``sums`` of the
         recorded arrays (x, v, F, R, F_step).
     """
-    out = subprocess.run([str(exe), str(repeats), *numbers], check=True, capture_output=True,
-                         text=True).stdout
+    out = run([str(exe), str(repeats), *numbers])
     result = {"times": []}
     for line in out.splitlines():
         key, *values = line.split()
@@ -117,10 +143,14 @@ def run_c(exe: Path, numbers: list[str], repeats: int) -> dict:
 
 
 def time_kernel(args: tuple, outputs: tuple, repeats: int) -> list[float]:
-    """`repeats` timed calls of the kernel, compiled or not [s]; `outputs` is reused, its energy zeroed first."""
+    """`repeats` timed calls of the kernel, compiled or not [s].
+
+    `outputs` is reused; its energy, which the kernel accumulates into, is zeroed before each
+    call and outside the timing, as the C program does.
+    """
     times = []
     for _ in range(repeats):
-        outputs[5][:] = 0.0  # energy accumulates; the C side zeroes it outside its timing too
+        outputs[5][:] = 0.0
         start = time.perf_counter()
         integrate(*args, *outputs)
         times.append(time.perf_counter() - start)
@@ -133,7 +163,7 @@ def plain_python_worker(repeats: int) -> None:
     Run by :func:`run_plain_python` in a subprocess with ``NUMBA_DISABLE_JIT=1``.
     """
     if hasattr(integrate, "py_func"):  # still a numba dispatcher: the flag did not take
-        sys.exit("FAIL: NUMBA_DISABLE_JIT=1 did not disable the JIT")
+        fail("NUMBA_DISABLE_JIT=1 did not disable the JIT")
     args, system = build_case()
     outputs = allocate(STEPS, len(system.names))
     times = time_kernel(args, outputs, repeats)
@@ -143,8 +173,7 @@ def plain_python_worker(repeats: int) -> None:
 def run_plain_python(repeats: int) -> dict:
     """`repeats` timed integrations of the uncompiled kernel, in a subprocess."""
     env = {**os.environ, "NUMBA_DISABLE_JIT": "1"}
-    out = subprocess.run([sys.executable, __file__, _WORKER_FLAG, str(repeats)], env=env,
-                         check=True, capture_output=True, text=True).stdout
+    out = run([sys.executable, __file__, _WORKER_FLAG, str(repeats)], env=env)
     return json.loads(out)
 
 
@@ -152,8 +181,8 @@ def check_agreement(name: str, x: float, v: float, x_ref: float, v_ref: float) -
     """Stop unless the final state (`x` [m], `v` [m/s]) matches numba's to TOLERANCE."""
     for label, value, ref in (("x", x, x_ref), ("v", v, v_ref)):
         if not math.isclose(value, ref, rel_tol=TOLERANCE, abs_tol=0.0):
-            sys.exit(f"FAIL: {name} and numba disagree on final {label}: {value!r} vs {ref!r} "
-                     f"(relative tolerance {TOLERANCE:g}); they are not the same loop")
+            fail(f"{name} and numba disagree on final {label}: {value!r} vs {ref!r} "
+                 f"(relative tolerance {TOLERANCE:g}); they are not the same loop")
 
 
 def check_records(c: dict, outputs: tuple) -> None:
@@ -167,11 +196,11 @@ def check_records(c: dict, outputs: tuple) -> None:
         pairs.append((f"sum of {label}", total, array.sum(), np.abs(array).sum()))
     for label, value, ref, scale in pairs:
         if abs(value - ref) > TOLERANCE * scale:
-            sys.exit(f"FAIL: C and numba disagree on {label}: {value!r} vs {ref!r}")
+            fail(f"C and numba disagree on {label}: {value!r} vs {ref!r}")
 
 
 def main(argv=None) -> int:
-    """Run the benchmark; 0 if both targets are met, 1 if not."""
+    """Run the benchmark; 0 if both targets are met, 1 if not (2 by :func:`fail`)."""
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeats", type=int, default=5,
                         help="timed integrations per C or numba batch (default 5)")
@@ -183,6 +212,7 @@ def main(argv=None) -> int:
     if min(opts.repeats, opts.rounds, opts.python_repeats) < 1:
         parser.error("--repeats, --rounds and --python-repeats must be at least 1")
 
+    cpu = pin_to_one_cpu()
     args, system = build_case()
     numbers = c_arguments(system)
     outputs = allocate(STEPS, len(system.names))
@@ -192,14 +222,14 @@ def main(argv=None) -> int:
         exe = compile_baseline(Path(tmp))
         c_times, nb_times, round_ratios = [], [], []
         for _ in range(opts.rounds):
-            c = run_c(exe, numbers, opts.repeats)
+            c = run_c(exe, numbers, opts.repeats)  # every batch ends in the same state
             nb = time_kernel(args, outputs, opts.repeats)
             c_times += c["times"]
             nb_times += nb
             round_ratios.append(statistics.median(nb) / statistics.median(c["times"]))
     x_nb, v_nb = float(outputs[0][-1]), float(outputs[1][-1])
     if c["done"] != STEPS:
-        sys.exit(f"FAIL: the C loop stopped at step {c['done']:g} of {STEPS}")
+        fail(f"the C loop stopped at step {c['done']:g} of {STEPS}")
     check_agreement("C", c["x"], c["v"], x_nb, v_nb)
     check_records(c, outputs)
 
@@ -215,6 +245,8 @@ def main(argv=None) -> int:
     print(f"RK4 kernel: {PRESET} ({VARIANT}), {STEPS} steps over {T_END:g} s; "
           f"final x = {x_nb:.10g} m, v = {v_nb:.6g} m/s (C, numba and Python agree to "
           f"{TOLERANCE:g})")
+    print(f"{opts.rounds} rounds of {opts.repeats} C then {opts.repeats} numba runs, "
+          f"{'on CPU %d' % cpu if cpu is not None else 'unpinned'}")
     print(f"{'':14}{'runs':>6}{'median [ms]':>14}{'min [ms]':>12}{'max [ms]':>12}")
     for name, times in (("C (gcc -O2)", c_times), ("numba", nb_times),
                         ("plain Python", py["times"])):

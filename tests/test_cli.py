@@ -32,7 +32,7 @@ def test_paper_writes_every_figure_csv_and_summary(tmp_path):
     assert set(summary) == {"paper-vehicle", "paper-goriachkin", "paper-statistical"}
     for runs in summary.values():
         assert set(runs) == {"classic", "modified"}
-        assert runs["classic"]["metrics"]["x_min"] < runs["modified"]["metrics"]["x_min"]
+        assert runs["classic"]["metrics"]["min_x"] < runs["modified"]["metrics"]["min_x"]
         assert runs["modified"]["steps"] == 28000
     with open(out / "paper-goriachkin-modified.csv") as f:
         header = next(csv.reader(f))
@@ -94,9 +94,10 @@ def _assert_one_line_error(done, pattern, status=2):
 
 @pytest.mark.parametrize("args, pattern", [
     (["run", "paper-vehicel"], r"did you mean 'paper-vehicle'\?"),
-    (["run", "paper-vehicle", "--variant", "exakt"], r"unknown variant 'exakt'"),
+    (["run", "paper-vehicle", "--variant", "exakt"], r"'--variant': unknown variant 'exakt'"),
     (["run", "paper-vehicle", "--steps", "0"], r"--steps"),
-    (["run", "paper-vehicle", "--t-end", "5 kg"], r"expected a time"),
+    (["run", "paper-vehicle", "--t-end", "5 kg"], r"'--t-end': '5 kg' has the wrong unit"),
+    (["run", "paper-vehicle", "--t-end", "0"], r"'--t-end': expected a time > 0 s"),
     (["run", "paper-vehicle", "--stpes", "10"], r"No such option '--stpes'. Did you mean '--steps'\?"),
     (["show", "paper-vehicel"], r"did you mean 'paper-vehicle'\?"),
     (["plot"], r"No such command 'plot'"),

@@ -19,8 +19,8 @@ def test_start_stop_cut_off_and_reverse_travel():
     F = [1, 1, 1, 1, 1, 0, 0, 0, 0]  # traction off from step 5 (t = 0.5 s) on
     t, x, m = _run(v, F)
     assert m["t_start"] == pytest.approx(0.2 + V_MOVING / 0.5 * 0.1)
-    assert m["v_min"] == -0.2 and m["t_v_min"] == pytest.approx(0.8)
-    assert m["x_min"] == pytest.approx(x.min())
+    assert m["min_v"] == -0.2 and m["t_min_v"] == pytest.approx(0.8)
+    assert m["min_x"] == pytest.approx(x.min())
     back = -np.diff(x)
     assert m["reverse_travel"] == pytest.approx(back[back > 0].sum())
     assert m["t_cutoff"] == pytest.approx(0.5)

@@ -26,7 +26,7 @@ def test_classic_moves_backwards_at_the_start(runs, preset):
     early = result.t < 1.0
     assert result.v[early].min() < -0.3  # m/s
     assert result.x[early].min() < -0.1  # m
-    assert result.metrics["x_min"] < -0.1
+    assert result.metrics["min_x"] < -0.1
 
 
 @pytest.mark.parametrize("preset", PRESETS)
@@ -44,9 +44,9 @@ def test_modified_neither_reverses_nor_runs_back_beyond_chattering(runs, preset)
     result = runs[preset, "modified"]
     h, N = result.h, result.steps
     dv = h * _static_deceleration(preset)
-    assert result.metrics["v_min"] >= -1.01 * dv
+    assert result.metrics["min_v"] >= -1.01 * dv
     assert result.metrics["reverse_travel"] <= N * h * dv
-    assert result.metrics["x_min"] >= -N * h * dv
+    assert result.metrics["min_x"] >= -N * h * dv
     # ... and the aggregate does stop, a travel that no longer grows.
     assert result.metrics["t_stop"] is not None
     after = result.t > result.metrics["t_stop"] + 0.1
@@ -56,7 +56,7 @@ def test_modified_neither_reverses_nor_runs_back_beyond_chattering(runs, preset)
 def test_modified_chattering_shrinks_with_the_step():
     coarse = simulate(load("paper-vehicle"), variant="modified", steps=70_000)
     fine = simulate(load("paper-vehicle"), variant="modified", steps=280_000)
-    assert abs(fine.metrics["v_min"]) < 0.6 * abs(coarse.metrics["v_min"])
+    assert abs(fine.metrics["min_v"]) < 0.6 * abs(coarse.metrics["min_v"])
     assert fine.metrics["reverse_travel"] < 0.6 * coarse.metrics["reverse_travel"]
 
 

@@ -55,8 +55,8 @@ BAD = [
     (('m = "110 kg"', 'm = "nan kg"'), r"\[aggregate\] m: 'nan kg' is not a finite number"),
     (('phi = 0.35', 'phi = inf'), r"#1 \(tyre_friction\) phi: 'inf' is not a finite number"),
     (('model = "goriachkin"', 'model = "gorjachkin"'),
-     r"#2: model: unknown model 'gorjachkin'; did you mean 'goriachkin'\?"),
-    (('law = "relay"', 'law = "relais"'), r"\[traction\]: law: unknown law 'relais'; "
+     r"#2 model: unknown model 'gorjachkin'; did you mean 'goriachkin'\?$"),
+    (('law = "relay"', 'law = "relais"'), r"\[traction\] law: unknown law 'relais'; "
                                           r"did you mean 'relay'\?"),
     (('variant = "modified"', 'variant = "modifed"'),
      r"\[simulation\] variant: unknown variant 'modifed'; did you mean 'modified'\?"),
@@ -69,6 +69,19 @@ BAD = [
      r"two terms are called 'tyre_friction'"),
     (('gamma = "0.5 Hz"', 'gamma = "zero Hz"'), r"gamma: 'zero Hz' does not start with a number"),
     (('eps = "2000 kg/m^3"', 'eps = "2000 kg/m^^3"'), r"eps: cannot read '2000 kg/m\^\^3'"),
+    (('model = "goriachkin"', 'model = "goriachkin"\nname = "v"'),
+     r"#2 \(goriachkin\) name: 'v' is already an output column or metric"),
+    (('model = "goriachkin"', 'model = "goriachkin"\nname = "residual"'),
+     r"name: 'residual' is already an output column or metric"),
+    (('model = "goriachkin"', 'model = "goriachkin"\nname = "disc, harrow"'),
+     r"name: 'disc, harrow' cannot label a term; use letters, digits and _"),
+    (('model = "goriachkin"', 'model = "goriachkin"\nname = 5'),
+     r"name: expected text in quotes, got 5"),
+    (('variant = "modified"', 'variant = 1'), r"\[simulation\] variant: expected text in quotes"),
+    (('phi = 0.35', 'phi = true'), r"phi: true is not a value; expected a pure number"),
+    (('beta = 0.05', 'beta = 1.5'), r"\[traction\] beta: must be at most 1, got 1.5"),
+    (('L = "6 m"', 'L = "-6 m"'), r"\[traction\] L: must be greater than 0 m"),
+    (('steps = 140000', 'steps = "many"'), r"steps: expected a whole number of at least 1"),
 ]
 
 
@@ -110,3 +123,37 @@ def test_simulation_table_is_optional_with_documented_defaults():
     s = loads(text)
     assert (s.simulation.variant, s.simulation.steps, s.simulation.t_end) == ("modified", 140000, 14.0)
     assert math.isclose(s.simulation.smooth_speed, 0.01)
+
+
+def test_power_coefficient_must_not_be_negative_and_names_its_unit(write):
+    text = edited("paper-statistical", ('coefficients = ["952.589 N", "3281.445 N*s/m"]',
+                                        'a = "500 N"\np = 1.5\nb = "-2 kN*(s/m)**1.5"'),
+                  ('model = "polynomial"', 'model = "power"'))
+    with pytest.raises(InputError, match=r"b: must be at least 0 N\*\(s/m\)\*\*1.5"):
+        load(write("neg.toml", text))
+    with pytest.raises(InputError, match=r"b: missing value; expected a force per speed\^p such"):
+        load(write("none.toml", text.replace('b = "-2 kN*(s/m)**1.5"\n', "")))
+
+
+def test_traction_must_pull(write):
+    text = edited("paper-vehicle", ('law = "relay"', 'law = "constant"\nF = "-3 kN"'))
+    text = text[: text.index("alpha")] + text[text.index("[simulation]"):]
+    with pytest.raises(InputError, match=r"\[traction\] F: must be at least 0 N"):
+        load(write("push.toml", text))
+
+
+def test_series_errors_name_the_scenario_and_the_csv(write):
+    csv = write("F.csv", "t [s],F [N]\n0,1\n1,x\n")
+    text = edited("paper-vehicle", ('law = "relay"', 'law = "series"\nfile = "F.csv"'))
+    text = text[: text.index("alpha")] + text[text.index("[simulation]"):]
+    path = write("measured.toml", text)
+    with pytest.raises(InputError) as caught:
+        load(path)
+    assert str(caught.value) == (f"{path}: [traction] file: {csv}: row 3, column 'F': "
+                                 "'x' is not a number")
+
+
+def test_a_scenario_without_resistance_rolls_freely():
+    text = edited("paper-vehicle", ('[[resistance]]\nmodel = "tyre_friction"     '
+                                    '# (M + m) g phi, eqs. (4)-(5)\nphi = 0.35\n', ''))
+    assert loads(text).terms() == []

@@ -38,6 +38,7 @@ def test_arguments_override_the_scenario():
 
 @pytest.mark.parametrize("kwargs, message", [
     (dict(variant="exakt"), r"unknown variant 'exakt'; choose classic, modified or smooth"),
+    (dict(variant="clasic"), r"unknown variant 'clasic'; did you mean 'classic'\?$"),
     (dict(steps=0), r"steps: expected a whole number of at least 1, got 0"),
     (dict(steps=2.5), r"steps: expected a whole number"),
     (dict(t_end=-1.0), r"t_end: expected a finite time > 0 s"),
@@ -54,3 +55,13 @@ def test_acceleration_is_the_equation_of_motion_at_each_state():
     np.testing.assert_allclose(result.a * 3310.0, result.traction - result.resistance,
                                rtol=1e-12, atol=1e-8)
     np.testing.assert_allclose(sum(result.forces.values()), result.resistance, rtol=1e-15)
+
+
+def test_coarse_steps_say_that_chattering_blurs_start_and_stop():
+    fine = simulate(load("paper-goriachkin"))
+    assert fine.notes == ()
+    coarse = simulate(load("paper-goriachkin"), steps=14_000)
+    (note,) = coarse.notes
+    assert "chattering of the gated static terms (up to 4.6 mm/s) exceeds the 1 mm/s" in note
+    assert coarse.summary()["notes"] == [note]
+    assert simulate(load("paper-goriachkin"), variant="classic", steps=14_000).notes == ()

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from tilldyn import __version__, presets, units
-from tilldyn.errors import InputError, TilldynError, closest, one_of
+from tilldyn.errors import InputError, TilldynError, hint
 
 _NONE_MEANS = {"t_start": "never moves", "t_cutoff": "not cut off", "t_stop": "never stops",
                "stop_time": "never stops", "stop_distance": "never stops"}
@@ -22,9 +22,24 @@ class _Time(click.ParamType):
     def convert(self, value, param, ctx):
         text = value if any(c.isalpha() for c in str(value)) else f"{value} s"
         try:
-            return units.to_si(text, units.TIME)
+            seconds = units.to_si(text, units.TIME)
         except ValueError as error:
             self.fail(str(error), param, ctx)
+        if seconds <= 0:
+            self.fail(f"expected a time > 0 s, got {value!r}", param, ctx)
+        return seconds
+
+
+def _variant(ctx, param, value):
+    """Check --variant against the registry, naming the closest valid one."""
+    from tilldyn.models import get_variant
+
+    if value is not None:
+        try:
+            get_variant(value)
+        except ValueError as error:
+            raise click.BadParameter(str(error)) from None
+    return value
 
 
 def _metrics_table(title: str, columns: dict[str, dict]):
@@ -45,6 +60,10 @@ def _metrics_table(title: str, columns: dict[str, dict]):
         table.add_row(key, unit_of.get(key, ""),
                       *(_NONE_MEANS.get(key, "-") if c is None else f"{c:.6g}" for c in cells))
     return table
+
+
+def _notes(notes) -> list[str]:
+    return [f"[yellow]note:[/yellow] {note}" for note in notes]
 
 
 def _print(*renderables) -> None:
@@ -95,16 +114,17 @@ def paper(out, force, steps, thin):
         write_json(outputs.path("summary.json"),
                    {preset: {v: r.summary() for v, r in runs.items()}
                     for preset, runs in results.items()})
+    notes = dict.fromkeys(n for runs in results.values() for r in runs.values() for n in r.notes)
     _print(*(_metrics_table(f"{fig}: {preset}",
                             {v: r.metrics for v, r in results[preset].items()})
              for fig, preset in FIGURES.items()),
-           f"Wrote {len(output_names())} files to {out}")
+           *_notes(notes), f"Wrote {len(output_names())} files to {out}")
 
 
 @cli.command()
 @click.argument("scenario")
 @_out
-@click.option("--variant", default=None,
+@click.option("--variant", default=None, callback=_variant,
               help="classic, modified or smooth (default: the scenario's).")
 @_steps
 @click.option("--t-end", "t_end", type=_Time(), default=None,
@@ -129,7 +149,7 @@ def run(scenario, out, variant, steps, t_end, thin, force):
         write_json(outputs.path("summary.json"), result.summary())
         write_figure(outputs.path("plot.png"), result.plot())
     _print(_metrics_table(f"{loaded.title} ({result.variant})", {result.variant: result.metrics}),
-           f"Wrote timeseries.csv, summary.json and plot.png to {out}")
+           *_notes(result.notes), f"Wrote timeseries.csv, summary.json and plot.png to {out}")
 
 
 @cli.command(name="presets")
@@ -146,8 +166,7 @@ def list_presets():
 def show(name):
     """Print preset NAME's TOML, ready to copy and edit."""
     if name not in presets.names():
-        raise InputError(f"no preset named {name!r}{closest(name, presets.names())}; "
-                         f"presets are {one_of(presets.names())}")
+        raise InputError(f"no preset named {name!r}{hint(name, presets.names(), 'presets are')}")
     click.echo(presets.text(name), nl=False)
 
 

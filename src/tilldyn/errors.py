@@ -49,3 +49,8 @@ def one_of(choices) -> str:
     if len(choices) <= 1:
         return "".join(choices)
     return ", ".join(choices[:-1]) + " or " + choices[-1]
+
+
+def hint(name: str, choices, listing: str = "choose") -> str:
+    """``"; did you mean 'x'?"`` if a valid name is close, else ``"; choose a, b or c"``."""
+    return closest(name, choices) or f"; {listing} {one_of(choices)}"

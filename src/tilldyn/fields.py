@@ -11,7 +11,7 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict
 
-from tilldyn.units import Dim, format_si, to_si
+from tilldyn.units import Dim, format_si, to_si, toml_repr
 
 
 class Section(BaseModel):
@@ -30,24 +30,27 @@ class Section(BaseModel):
         return found
 
 
-def check_bounds(number: float, value: Any, dim: Dim, gt=None, ge=None) -> float:
+def check_bounds(number: float, value: Any, dim: Dim, gt=None, ge=None, le=None) -> float:
     """Return `number` if it lies within the bounds, else raise a one-line ValueError."""
     if gt is not None and not number > gt:
-        raise ValueError(f"must be greater than {format_si(gt, dim)}, got {value!r}")
+        raise ValueError(f"must be greater than {format_si(gt, dim)}, got {toml_repr(value)}")
     if ge is not None and not number >= ge:
-        raise ValueError(f"must be at least {format_si(ge, dim)}, got {value!r}")
+        raise ValueError(f"must be at least {format_si(ge, dim)}, got {toml_repr(value)}")
+    if le is not None and not number <= le:
+        raise ValueError(f"must be at most {format_si(le, dim)}, got {toml_repr(value)}")
     return number
 
 
-def Quantity(dim: Dim, *, gt: float | None = None, ge: float | None = None, optional=False):
+def Quantity(dim: Dim, *, gt: float | None = None, ge: float | None = None,
+             le: float | None = None, optional=False):
     """A float field read from ``"<number> <unit>"`` text and stored in the SI unit of `dim`.
 
     Parameters
     ----------
     dim : Dim
         The expected dimension; a pure number (``units.NUMBER``) is written without a unit.
-    gt, ge : float, optional
-        Exclusive or inclusive lower bound, in SI.
+    gt, ge, le : float, optional
+        Exclusive or inclusive lower bound, inclusive upper bound, in SI.
     optional : bool
         Whether the field may be left out (it is then ``None`` unless a default is given).
     """
@@ -55,6 +58,6 @@ def Quantity(dim: Dim, *, gt: float | None = None, ge: float | None = None, opti
     def parse(value):
         if value is None and optional:
             return None
-        return check_bounds(to_si(value, dim), value, dim, gt, ge)
+        return check_bounds(to_si(value, dim), value, dim, gt, ge, le)
 
     return Annotated[float | None if optional else float, BeforeValidator(parse), dim]

@@ -25,11 +25,11 @@ class Metric:
 
 METRICS = (
     Metric("t_start", "s", "time the aggregate starts moving (first v > 1 mm/s)"),
-    Metric("v_min", "m/s", "minimum speed"),
-    Metric("t_v_min", "s", "time of the minimum speed"),
-    Metric("x_min", "m", "minimum position"),
+    Metric("min_v", "m/s", "minimum speed"),
+    Metric("t_min_v", "s", "time of the minimum speed"),
+    Metric("min_x", "m", "minimum position"),
     Metric("reverse_travel", "m", "total distance travelled backwards"),
-    Metric("v_max", "m/s", "maximum speed"),
+    Metric("max_v", "m/s", "maximum speed"),
     Metric("x_final", "m", "final position"),
     Metric("v_final", "m/s", "final speed"),
     Metric("t_cutoff", "s", "time traction is cut off for the stop"),
@@ -101,11 +101,11 @@ def compute(t, x, v, F_step, energy, mass, names) -> dict[str, float | None]:
     kinetic = 0.5 * mass * float(v[-1]) ** 2
     out = {
         "t_start": _crossing(t, v, start, V_MOVING) if start is not None else None,
-        "v_min": float(v[k_min]),
-        "t_v_min": float(t[k_min]),
-        "x_min": float(np.min(x)),
+        "min_v": float(v[k_min]),
+        "t_min_v": float(t[k_min]),
+        "min_x": float(np.min(x)),
         "reverse_travel": float(np.sum(np.maximum(-np.diff(x), 0.0))),
-        "v_max": float(np.max(v)),
+        "max_v": float(np.max(v)),
         "x_final": float(x[-1]),
         "v_final": float(v[-1]),
         "t_cutoff": t_cut,

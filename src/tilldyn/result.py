@@ -39,6 +39,8 @@ class Result:
         Each resistance term's force [N], by term name.
     metrics : dict of str to float or None
         See ``tilldyn.metrics.METRICS``; from every step, whatever the thinning.
+    notes : tuple of str
+        What the user should know about how far to trust the metrics of this run.
     """
 
     scenario: "Scenario"
@@ -53,6 +55,7 @@ class Result:
     resistance: np.ndarray
     forces: dict[str, np.ndarray]
     metrics: dict[str, float | None] = field(repr=False)
+    notes: tuple[str, ...] = ()
 
     @property
     def h(self) -> float:
@@ -71,6 +74,7 @@ class Result:
             "h": self.h,
             "metrics": dict(self.metrics),
             "units": units_of(self.forces),
+            "notes": list(self.notes),
         }
 
     def columns(self) -> dict[str, np.ndarray]:

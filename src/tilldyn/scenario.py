@@ -13,8 +13,9 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 
 from tilldyn import presets, units
+from tilldyn.units import toml_repr
 from tilldyn.control import LAWS, TractionLaw
-from tilldyn.errors import InputError, closest, one_of
+from tilldyn.errors import InputError, hint, one_of
 from tilldyn.fields import Quantity, Section
 from tilldyn.models import MODELS, ResistanceModel, Term, get_variant
 
@@ -83,7 +84,7 @@ class Scenario(BaseModel):
         A one-line title.
     aggregate : Aggregate
     resistance : tuple of ResistanceModel
-        The resistance terms, summed.
+        The resistance terms, summed; none for a free-rolling aggregate.
     traction : TractionLaw
     simulation : Simulation
     source : str
@@ -137,10 +138,8 @@ def load(source: str | Path) -> Scenario:
         return loads(presets.text(name), where=f"preset:{name}", base=Path("."))
     if path.suffix == ".toml" or path.parent != Path("."):
         raise InputError(f"{path}: no such file")
-    raise InputError(
-        f"no scenario file or preset named {name!r}{closest(name, presets.names())}; "
-        f"presets are {one_of(presets.names())}"
-    )
+    raise InputError(f"no scenario file or preset named {name!r}"
+                     f"{hint(name, presets.names(), 'presets are')}")
 
 
 def loads(text: str, where: str = "<string>", base: Path = Path(".")) -> Scenario:
@@ -151,9 +150,9 @@ def loads(text: str, where: str = "<string>", base: Path = Path(".")) -> Scenari
         raise InputError(f"{where}: not a valid TOML file ({error})") from None
     for key in data:
         if key not in _SECTIONS:
-            raise InputError(f"{where}: unknown field {key!r}{closest(key, _SECTIONS)}; "
-                             f"a scenario has {one_of(_SECTIONS)}")
-    for key in ("title", "aggregate", "resistance", "traction"):
+            raise InputError(f"{where}: unknown field {key!r}"
+                             f"{hint(key, _SECTIONS, 'a scenario has')}")
+    for key in ("title", "aggregate", "traction"):
         if key not in data:
             raise InputError(f"{where}: missing {_table_name(key)}; see 'tilldyn show paper-vehicle'")
     if not isinstance(data["title"], str):
@@ -161,7 +160,7 @@ def loads(text: str, where: str = "<string>", base: Path = Path(".")) -> Scenari
     for key in ("aggregate", "traction", "simulation"):
         if key in data and not isinstance(data[key], dict):
             raise InputError(f"{where}: {key}: expected a table [{key}]")
-    resistance = data["resistance"]
+    resistance = data.get("resistance", [])
     if not isinstance(resistance, list) or not all(isinstance(r, dict) for r in resistance):
         raise InputError(f"{where}: resistance: expected tables [[resistance]], one per term")
     context = {"base": str(base)}
@@ -195,10 +194,10 @@ def _pick(registry: dict[str, type], entry: dict, field: str, where: str) -> typ
     """The class that `entry`'s `field` names in `registry`."""
     name = entry.get(field)
     if name is None:
-        raise InputError(f"{where}: missing {field}; choose {one_of(registry)}")
+        raise InputError(f"{where} {field}: missing value; choose {one_of(registry)}")
     if name not in registry:
-        raise InputError(f"{where}: {field}: unknown {field} {name!r}{closest(name, registry)}; "
-                         f"choose {one_of(registry)}")
+        raise InputError(f"{where} {field}: unknown {field} {toml_repr(name)}"
+                         f"{hint(name, registry)}")
     return registry[name]
 
 
@@ -219,11 +218,15 @@ def _describe(cls: type[Section], error: dict) -> str:
     kind = error["type"]
     fields = [name for name in cls.model_fields if name not in ("key", "code")]
     if kind == "extra_forbidden":
-        return f"{field}: unknown field{closest(field, fields)}; fields here are {one_of(fields)}"
+        return f"{field}: unknown field{hint(field, fields, 'fields here are')}"
     if kind == "missing":
         dim = cls.dims().get(field)
-        hint = f"; expected a {dim.label} such as '{dim.example}'" if dim else ""
-        return f"{field}: missing value{hint}"
+        expected = f"; expected a {dim.label} such as '{dim.example}'" if dim else ""
+        return f"{field}: missing value{expected}"
+    if kind == "string_type":
+        return f"{field}: expected text in quotes, got {toml_repr(error['input'])}"
+    if kind in ("int_type", "int_parsing", "int_from_float"):
+        return f"{field}: expected a whole number, got {toml_repr(error['input'])}"
     message = error["msg"].removeprefix("Value error, ")
     if field and not loc[1:]:
         return f"{field}: {message}"

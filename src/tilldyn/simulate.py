@@ -8,7 +8,7 @@ import numpy as np
 
 from tilldyn.core.rk4 import allocate, integrate
 from tilldyn.errors import InputError, RunError
-from tilldyn.metrics import compute
+from tilldyn.metrics import V_MOVING, compute
 from tilldyn.models import get_variant
 from tilldyn.result import Result
 from tilldyn.scenario import Scenario
@@ -74,6 +74,14 @@ def simulate(scenario: Scenario, *, variant: str | None = None, steps: int | Non
     t = h * np.arange(steps + 1)
     metrics = compute(t, x, v, F_step, energy, system.mass, system.names)
 
+    notes = []
+    chatter = system.chattering_speed(h)
+    if chatter > V_MOVING:
+        enough = math.ceil(steps * chatter / V_MOVING)
+        notes.append(f"the chattering of the gated static terms (up to {chatter * 1e3:.3g} mm/s) "
+                     f"exceeds the {V_MOVING * 1e3:g} mm/s at which t_start and t_stop are "
+                     f"read; take more than {enough} steps for them to mean what they say")
+
     keep = np.arange(0, steps + 1, thin)
     if keep[-1] != steps:
         keep = np.append(keep, steps)
@@ -91,4 +99,5 @@ def simulate(scenario: Scenario, *, variant: str | None = None, steps: int | Non
         resistance=resistance[keep],
         forces={name: R[keep, i] for i, name in enumerate(system.names)},
         metrics=metrics,
+        notes=tuple(notes),
     )

@@ -60,3 +60,12 @@ class System:
             law=(law, q, series_t, series_f),
             terms=(C, code, v_s, first, *dynamic),
         )
+
+    def chattering_speed(self, h: float) -> float:
+        """How far a step `h` [s] can carry the speed past zero while ``modified`` terms switch.
+
+        Within a step the gated static parts act in full or not at all, so the speed
+        overshoots zero by up to ``h sum(C) / (M + m)`` [m/s].
+        """
+        C, code = self.terms[0], self.terms[1]
+        return h * float(C[code == codes.MODIFIED].sum()) / self.mass

@@ -57,6 +57,15 @@ AREA = Dim("area", "m^2", "0.083 m^2")
 FREQUENCY = Dim("frequency", "1/s", "0.5 Hz")
 RATE = Dim("rate", "1/s", "2 1/s")
 DRAG_DENSITY = Dim("speed-squared draft coefficient", "kg/m^3", "2000 kg/m^3")
+POWER_COEFFICIENT = Dim("force per speed^p", "N*(s/m)**p", "1.2 kN*(s/m)**1.5")
+"""The coefficient of ``b v^p``; its SI unit depends on p (see :func:`per_speed`)."""
+
+
+def toml_repr(value) -> str:
+    """`value` as a scenario file writes it (``true``, ``3200``, ``'3200 kg'``)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return repr(value)
 
 
 def per_speed(p: float) -> Dim:
@@ -91,7 +100,7 @@ def to_si(value, dim: Dim) -> float:
     """
     expect = f"expected a {dim.label} such as '{dim.example}'"
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-        raise ValueError(f"{value!r} is not a value; {expect}")
+        raise ValueError(f"{toml_repr(value)} is not a value; {expect}")
     if isinstance(value, (int, float)):
         if not dim.dimensionless:
             raise ValueError(f"{value!r} has no unit; {expect}")

@@ -15,6 +15,7 @@ from pydantic import PrivateAttr, ValidationInfo, model_validator
 
 from tilldyn import units
 from tilldyn.core import codes
+from tilldyn.errors import InputError
 from tilldyn.fields import Quantity, Section
 
 # The core's series arguments need arrays even for laws without knots.
@@ -55,7 +56,7 @@ class Relay(TractionLaw):
     alpha : float
         Rate of the start ramp [1/s] (with ``R_s`` in N, DESIGN.md reading 4).
     beta : float
-        Relative amplitude of the cruise oscillation [-].
+        Relative amplitude of the cruise oscillation [-], in ``[0, 1]`` so traction stays >= 0.
     gamma : float
         Frequency of the cruise oscillation [1/s].
     v_min : float
@@ -65,7 +66,7 @@ class Relay(TractionLaw):
     c : float
         Fraction of ``t_max`` at which cruise traction ends [-].
     L : float
-        Position beyond which traction is zero [m].
+        Position beyond which traction is zero [m], > 0.
     R_s : float
         Static resistance the law is scaled by, ``M g phi`` in the paper [N].
     """
@@ -73,12 +74,12 @@ class Relay(TractionLaw):
     key = "relay"
     code = codes.RELAY
     alpha: Quantity(units.RATE, ge=0.0)
-    beta: Quantity(units.NUMBER)
+    beta: Quantity(units.NUMBER, ge=0.0, le=1.0)
     gamma: Quantity(units.FREQUENCY, ge=0.0)
     v_min: Quantity(units.SPEED, ge=0.0)
     t_max: Quantity(units.TIME, ge=0.0)
     c: Quantity(units.NUMBER, ge=0.0)
-    L: Quantity(units.LENGTH)
+    L: Quantity(units.LENGTH, gt=0.0)
     R_s: Quantity(units.FORCE, ge=0.0)
 
     def parameters(self):
@@ -91,14 +92,14 @@ class Constant(TractionLaw):
     Attributes
     ----------
     F : float
-        The force [N].
+        The force [N], >= 0 (traction pulls; braking is not modelled).
     until : float
         Time the force is cut off [s]; never by default.
     """
 
     key = "constant"
     code = codes.CONSTANT
-    F: Quantity(units.FORCE)
+    F: Quantity(units.FORCE, ge=0.0)
     until: Quantity(units.TIME, gt=0.0) = math.inf
 
     def parameters(self):
@@ -111,7 +112,7 @@ class Ramp(TractionLaw):
     Attributes
     ----------
     hold : float
-        The force held after the ramp [N].
+        The force held after the ramp [N], >= 0.
     ramp_time : float
         Duration of the ramp [s], > 0.
     until : float
@@ -120,7 +121,7 @@ class Ramp(TractionLaw):
 
     key = "ramp"
     code = codes.RAMP
-    hold: Quantity(units.FORCE)
+    hold: Quantity(units.FORCE, ge=0.0)
     ramp_time: Quantity(units.TIME, gt=0.0)
     until: Quantity(units.TIME, gt=0.0) = math.inf
 
@@ -156,7 +157,10 @@ class Series(TractionLaw):
 
         base = Path((info.context or {}).get("base", "."))
         path = Path(self.file) if Path(self.file).is_absolute() else base / self.file
-        self._t, self._F = read_series(path, self.time_column, self.force_column)
+        try:
+            self._t, self._F = read_series(path, self.time_column, self.force_column)
+        except InputError as error:
+            raise ValueError(f"file: {error}") from None
         return self
 
     def parameters(self):

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from tilldyn import units
-from tilldyn.errors import InputError, closest, one_of
+from tilldyn.errors import InputError, hint
 
 _HEADER = re.compile(r"^\s*(?P<name>[^\[\]]*?)\s*\[(?P<unit>[^\[\]]*)\]\s*$")
 
@@ -102,7 +102,7 @@ def pick(table: dict[str, Column], name: str | None, position: int, path: Path) 
         return list(table.values())[position]
     if name not in table:
         raise InputError(
-            f"{path}: no column '{name}'{closest(name, table)}; columns are {one_of(table)}"
+            f"{path}: no column '{name}'{hint(name, table, 'columns are')}"
         )
     return table[name]
 

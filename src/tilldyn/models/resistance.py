@@ -6,7 +6,8 @@ yields one :class:`~tilldyn.models.terms.Term`.
 
 from __future__ import annotations
 
-from typing import ClassVar
+import re
+from typing import Annotated, ClassVar
 
 from pydantic import field_validator, model_validator
 
@@ -14,6 +15,12 @@ from tilldyn import units
 from tilldyn.fields import Quantity, Section, check_bounds
 from tilldyn.models.terms import Term
 from tilldyn.models.variants import get_variant
+
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
+
+RESERVED_NAMES = frozenset({"t", "x", "v", "a", "traction", "resistance", "residual"})
+"""Names a term may not take: the trajectory's columns, and ``residual`` (``energy_residual``)."""
 
 
 class ResistanceModel(Section):
@@ -40,6 +47,18 @@ class ResistanceModel(Section):
     def _known_variant(cls, value):
         if value is not None:
             get_variant(value)
+        return value
+
+    @field_validator("name")
+    @classmethod
+    def _usable_name(cls, value):
+        if value is not None:
+            if not _NAME.fullmatch(value):
+                raise ValueError(f"{value!r} cannot label a term; use letters, digits and _, "
+                                 "starting with a letter, such as 'plough'")
+            if value in RESERVED_NAMES:
+                raise ValueError(f"{value!r} is already an output column or metric; "
+                                 "choose another, such as 'plough'")
         return value
 
     def term(self, M: float, m: float, g: float) -> Term:
@@ -98,7 +117,8 @@ class Polynomial(ResistanceModel):
     Attributes
     ----------
     coefficients : list of float
-        ``c_j`` in ``N (s/m)^j``: ``c_0`` [N] is the static part, ``c_0 >= 0``.
+        ``c_j`` in ``N (s/m)^j``: ``c_0`` [N] is the static part, ``c_0 >= 0``; the others
+        may take either sign, as a least-squares fit gives them.
     """
 
     key = "polynomial"
@@ -132,7 +152,7 @@ class Power(ResistanceModel):
     a : float
         Static part [N], ``a >= 0``.
     b : float
-        Coefficient [N (s/m)^p], written with that unit (``"2000 N*(s/m)**1.5"``).
+        Coefficient [N (s/m)^p], ``b >= 0``, written with that unit (``"2000 N*(s/m)**1.5"``).
     p : float
         Power [-], ``p > 0``, integer or not.
     """
@@ -140,7 +160,7 @@ class Power(ResistanceModel):
     key = "power"
     a: Quantity(units.FORCE, ge=0.0)
     p: Quantity(units.NUMBER, gt=0.0)
-    b: float
+    b: Annotated[float, units.POWER_COEFFICIENT]
 
     @model_validator(mode="before")
     @classmethod
@@ -154,8 +174,9 @@ class Power(ResistanceModel):
             return data
         if p <= 0:
             return data
+        dim = units.per_speed(p)
         try:
-            return {**data, "b": units.to_si(data["b"], units.per_speed(p))}
+            return {**data, "b": check_bounds(units.to_si(data["b"], dim), data["b"], dim, ge=0.0)}
         except ValueError as error:
             raise ValueError(f"b: {error}") from None
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tilldyn.core import codes
-from tilldyn.errors import closest, one_of
+from tilldyn.errors import hint
 
 
 @dataclass(frozen=True)
@@ -49,5 +49,5 @@ def get_variant(name: str) -> Variant:
         return VARIANTS[name]
     except (KeyError, TypeError):
         raise ValueError(
-            f"unknown variant {name!r}{closest(name, VARIANTS)}; choose {one_of(VARIANTS)}"
+            f"unknown variant {name!r}{hint(name, VARIANTS)}"
         ) from None
