@@ -51,6 +51,8 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
         (the last one recorded).
     """
     n = C.shape[0]
+    n_parts = first[n]
+    powers = np.empty(max(n_parts, 1))
     q0, q1, q2, q3, q4, q5, q6, q7 = q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]
     knot = 0
     x = 0.0
@@ -67,11 +69,15 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
             else:
                 F = law_force(law, ts, xs, vs, q0, q1, q2, q3, q4, q5, q6, q7)
             w = 0.0 if k == N else _WEIGHT[s] * h  # the last state is recorded, not stepped
+            # Powers first, then the terms: a call to pow inside the term loop, even one never
+            # taken, made the compiler keep the running sum in memory (1.5x the whole step).
+            for j in range(n_parts):
+                powers[j] = power_of_speed(vs, p[j], kind[j])
             R = 0.0
             for i in range(n):
                 force = static_part(vs, C[i], variant[i], v_s[i])
                 for j in range(first[i], first[i + 1]):
-                    force += c[j] * power_of_speed(vs, p[j], kind[j])
+                    force += c[j] * powers[j]
                 if s == 0:
                     R_out[k, i] = force
                 energy[i + 1] += w * force * vs
