@@ -73,6 +73,8 @@ def test_presets_show_version_and_help():
     shown = run_cli("show", "paper-goriachkin")
     assert shown.returncode == 0 and 'model = "goriachkin"' in shown.stdout
     assert run_cli("--version").stdout.strip() == f"tilldyn, version {__version__}"
+    bare = run_cli()
+    assert bare.returncode == 0 and "Usage: tilldyn" in bare.stdout and "paper" in bare.stdout
     for command in ([], ["paper"], ["run"], ["presets"], ["show"]):
         helped = run_cli(*command, "--help")
         assert helped.returncode == 0 and "Usage:" in helped.stdout, command

@@ -172,6 +172,10 @@ def show(name):
 
 def main(argv=None) -> int:
     """Run the command line; every error is one line on stderr and a non-zero status."""
+    if not (sys.argv[1:] if argv is None else argv):
+        with click.Context(cli, info_name="tilldyn") as ctx:
+            click.echo(cli.get_help(ctx))
+        return 0
     try:
         cli.main(args=argv, prog_name="tilldyn", standalone_mode=False)
     except click.UsageError as error:
