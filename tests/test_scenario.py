@@ -82,6 +82,8 @@ BAD = [
     (('beta = 0.05', 'beta = 1.5'), r"\[traction\] beta: must be at most 1, got 1.5"),
     (('L = "6 m"', 'L = "-6 m"'), r"\[traction\] L: must be greater than 0 m"),
     (('steps = 140000', 'steps = "many"'), r"steps: expected a whole number of at least 1"),
+    (('steps = 140000', 'steps = true'), r"steps: expected a whole number of at least 1, got true"),
+    (('model = "goriachkin"', 'model = 1'), r"#2 model: expected text in quotes, got 1"),
 ]
 
 

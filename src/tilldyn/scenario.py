@@ -71,7 +71,7 @@ class Simulation(Section):
     @classmethod
     def _positive_count(cls, value):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            raise ValueError(f"expected a whole number of at least 1, got {value!r}")
+            raise ValueError(f"expected a whole number of at least 1, got {toml_repr(value)}")
         return value
 
 
@@ -195,6 +195,8 @@ def _pick(registry: dict[str, type], entry: dict, field: str, where: str) -> typ
     name = entry.get(field)
     if name is None:
         raise InputError(f"{where} {field}: missing value; choose {one_of(registry)}")
+    if not isinstance(name, str):
+        raise InputError(f"{where} {field}: expected text in quotes, got {toml_repr(name)}")
     if name not in registry:
         raise InputError(f"{where} {field}: unknown {field} {toml_repr(name)}"
                          f"{hint(name, registry)}")
@@ -225,8 +227,6 @@ def _describe(cls: type[Section], error: dict) -> str:
         return f"{field}: missing value{expected}"
     if kind == "string_type":
         return f"{field}: expected text in quotes, got {toml_repr(error['input'])}"
-    if kind in ("int_type", "int_parsing", "int_from_float"):
-        return f"{field}: expected a whole number, got {toml_repr(error['input'])}"
     message = error["msg"].removeprefix("Value error, ")
     if field and not loc[1:]:
         return f"{field}: {message}"

@@ -13,6 +13,7 @@ from tilldyn.models import get_variant
 from tilldyn.result import Result
 from tilldyn.scenario import Scenario
 from tilldyn.system import System
+from tilldyn.units import toml_repr
 
 
 def simulate(scenario: Scenario, *, variant: str | None = None, steps: int | None = None,
@@ -56,7 +57,7 @@ def simulate(scenario: Scenario, *, variant: str | None = None, steps: int | Non
         raise InputError(str(error)) from None
     for name, value in (("steps", steps), ("thin", thin)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-            raise InputError(f"{name}: expected a whole number of at least 1, got {value!r}")
+            raise InputError(f"{name}: expected a whole number of at least 1, got {toml_repr(value)}")
     if not (isinstance(t_end, (int, float)) and math.isfinite(t_end) and t_end > 0):
         raise InputError(f"t_end: expected a finite time > 0 s, got {t_end!r}")
 

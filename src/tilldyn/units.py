@@ -57,7 +57,7 @@ AREA = Dim("area", "m^2", "0.083 m^2")
 FREQUENCY = Dim("frequency", "1/s", "0.5 Hz")
 RATE = Dim("rate", "1/s", "2 1/s")
 DRAG_DENSITY = Dim("speed-squared draft coefficient", "kg/m^3", "2000 kg/m^3")
-POWER_COEFFICIENT = Dim("force per speed^p", "N*(s/m)**p", "1.2 kN*(s/m)**1.5")
+POWER_COEFFICIENT = Dim("force per speed^p", "N*(s/m)**p", "3281.445 N*(s/m)**1.5")
 """The coefficient of ``b v^p``; its SI unit depends on p (see :func:`per_speed`)."""
 
 
