@@ -4,10 +4,11 @@
  * (paper eqs. 11-12) against two resistance terms,
  *   tyre friction  (M + m) g phi H(v)                  (paper eq. 5)
  *   Goriachkin     (mu m g + k S) H(v) + eps S v^2     (paper eq. 7)
- * with H(0) = 0. The stage structure, the recording of every step (x, v, stage-0 traction,
- * per-term stage-0 resistance, stage-weighted mean traction), the energy quadrature with the
- * RK4 weights and the flush of subnormal speeds are those of the numba kernel, operation for
- * operation, so both give the same numbers; benchmarks/bench_kernel.py checks that they do.
+ * with H(0) = 0. The stage structure, the recording of every step (x, v, and the traction
+ * and per-term resistance each step applied, its stages weighted as RK4 weights them) and
+ * the flush of subnormal speeds are those of the numba kernel, operation for operation, so
+ * both give the same numbers;
+ * benchmarks/bench_kernel.py checks that they do.
  *
  * Only the loop is specialised to this case (two terms, fixed gates, v^2 without pow): that
  * is what a hand-written baseline would do, and the numba kernel's generality is what the
@@ -17,15 +18,14 @@
  * Run:    baseline_rk4 REPEATS h N mass alpha beta gamma v_min t_max c L R_s C_tyre C_gor epsS
  *   h [s], mass [kg], alpha [1/s], gamma [Hz], v_min [m/s], t_max [s], L [m], R_s [N],
  *   C_tyre and C_gor the static parts [N], epsS the v^2 coefficient eps S [N s^2/m^2].
- * Prints one "time <seconds>" line per repeat, then the final state, the energies and the
- * sums of the recorded arrays (the last two so the checker can compare every output).
+ * Prints one "time <seconds>" line per repeat, then the final state and the sums of the
+ * recorded arrays (so the checker can compare every output).
  */
 #define _POSIX_C_SOURCE 199309L
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 #include <time.h>
 
 #define N_TERMS 2
@@ -58,48 +58,42 @@ static double relay(const Case *p, double t, double x, double v)
 /* N steps from rest, recording every step; returns the steps taken, as the kernel does.
  * noinline: each repeat must run the whole loop as one call, like the numba kernel. */
 static __attribute__((noinline)) long
-integrate(const Case *p, double *x_out, double *v_out, double *F_out, double *R_out,
-          double *F_step, double *energy)
+integrate(const Case *p, double *x_out, double *v_out, double *F_out, double *R_out)
 {
     const double h = p->h;
     const long N = p->N;
     double x = 0.0, v = 0.0;
     for (long k = 0; k <= N; k++) {
         double t = k * h;
-        double dx = 0.0, dv = 0.0, F_mean = 0.0;
+        x_out[k] = x;
+        v_out[k] = v;
+        F_out[k] = 0.0;
+        R_out[N_TERMS * k] = 0.0;
+        R_out[N_TERMS * k + 1] = 0.0;
+        double dx = 0.0, dv = 0.0;
         double ts = t, xs = x, vs = v;
         for (int s = 0; s < 4; s++) {
+            /* the last state is recorded (stage 0, in full), not stepped */
+            double weight = k == N ? 1.0 : WEIGHT[s];
             double F = relay(p, ts, xs, vs);
-            double w = k == N ? 0.0 : WEIGHT[s] * h; /* the last state is recorded, not stepped */
             /* The static parts gated by H(v), H(0) = 0; the dynamic part eps S v^2 is not. */
             double tyre = vs > 0.0 ? p->C_tyre : 0.0;
             double gor = (vs > 0.0 ? p->C_gor : 0.0) + p->epsS * (vs * vs);
-            if (s == 0) {
-                R_out[N_TERMS * k] = tyre;
-                R_out[N_TERMS * k + 1] = gor;
-            }
-            energy[1] += w * tyre * vs;
-            energy[2] += w * gor * vs;
+            R_out[N_TERMS * k] += weight * tyre;
+            R_out[N_TERMS * k + 1] += weight * gor;
             double R = tyre + gor;
-            if (s == 0) {
-                x_out[k] = x;
-                v_out[k] = v;
-                F_out[k] = F;
-                if (k == N)
-                    return N;
-            }
+            F_out[k] += weight * F;
+            if (k == N)
+                return N;
             double a = (F - R) / p->mass;
-            energy[0] += w * F * vs;
-            F_mean += WEIGHT[s] * F;
-            dx += WEIGHT[s] * vs;
-            dv += WEIGHT[s] * a;
+            dx += weight * vs;
+            dv += weight * a;
             if (s < 3) {
                 ts = t + NODE[s + 1] * h;
                 xs = x + NODE[s + 1] * h * vs;
                 vs = v + NODE[s + 1] * h * a;
             }
         }
-        F_step[k] = F_mean;
         x += h * dx;
         v += h * dv;
         if (fabs(v) < 1e-300)
@@ -149,9 +143,7 @@ int main(int argc, char **argv)
     double *v_out = malloc((N + 1) * sizeof *v_out);
     double *F_out = malloc((N + 1) * sizeof *F_out);
     double *R_out = malloc(N_TERMS * (N + 1) * sizeof *R_out);
-    double *F_step = malloc(N * sizeof *F_step);
-    double energy[N_TERMS + 1];
-    if (!x_out || !v_out || !F_out || !R_out || !F_step) {
+    if (!x_out || !v_out || !F_out || !R_out) {
         fprintf(stderr, "out of memory\n");
         return 1;
     }
@@ -159,9 +151,8 @@ int main(int argc, char **argv)
     /* One untimed call first, as the numba side does: it touches the output pages. */
     long done = 0;
     for (int r = -1; r < repeats; r++) {
-        memset(energy, 0, sizeof energy);
         double start = seconds();
-        done = integrate(&p, x_out, v_out, F_out, R_out, F_step, energy);
+        done = integrate(&p, x_out, v_out, F_out, R_out);
         double stop = seconds();
         if (r >= 0)
             printf("time %.9f\n", stop - start);
@@ -169,13 +160,11 @@ int main(int argc, char **argv)
     printf("done %ld\n", done);
     printf("x %.17g\n", x_out[done]);
     printf("v %.17g\n", v_out[done]);
-    printf("energy %.17g %.17g %.17g\n", energy[0], energy[1], energy[2]);
-    printf("sums %.17g %.17g %.17g %.17g %.17g\n", sum(x_out, N + 1), sum(v_out, N + 1),
-           sum(F_out, N + 1), sum(R_out, N_TERMS * (N + 1)), sum(F_step, N));
+    printf("sums %.17g %.17g %.17g %.17g\n", sum(x_out, N + 1), sum(v_out, N + 1),
+           sum(F_out, N + 1), sum(R_out, N_TERMS * (N + 1)));
     free(x_out);
     free(v_out);
     free(F_out);
     free(R_out);
-    free(F_step);
     return 0;
 }

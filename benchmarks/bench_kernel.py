@@ -126,8 +126,8 @@ def run_c(exe: Path, numbers: list[str], repeats: int) -> dict:
     Returns
     -------
     dict
-        ``times`` [s], final ``x`` [m] and ``v`` [m/s], ``energy`` [J] and ``sums`` of the
-        recorded arrays (x, v, F, R, F_step).
+        ``times`` [s], final ``x`` [m] and ``v`` [m/s], and ``sums`` of the recorded arrays
+        (x, v, F, R).
     """
     out = run([str(exe), str(repeats), *numbers])
     result = {"times": []}
@@ -143,14 +143,9 @@ def run_c(exe: Path, numbers: list[str], repeats: int) -> dict:
 
 
 def time_kernel(args: tuple, outputs: tuple, repeats: int) -> list[float]:
-    """`repeats` timed calls of the kernel, compiled or not [s].
-
-    `outputs` is reused; its energy, which the kernel accumulates into, is zeroed before each
-    call and outside the timing, as the C program does.
-    """
+    """`repeats` timed calls of the kernel, compiled or not [s]; `outputs` is reused."""
     times = []
     for _ in range(repeats):
-        outputs[5][:] = 0.0
         start = time.perf_counter()
         integrate(*args, *outputs)
         times.append(time.perf_counter() - start)
@@ -186,12 +181,9 @@ def check_agreement(name: str, x: float, v: float, x_ref: float, v_ref: float) -
 
 
 def check_records(c: dict, outputs: tuple) -> None:
-    """Stop unless the C energies and record sums match numba's arrays to TOLERANCE."""
-    x, v, F, R, F_step, energy = outputs
-    pairs = [(f"energy[{i}]", c["energy"][i], energy[i], abs(energy[i]))
-             for i in range(len(energy))]
-    for label, array, total in zip(("x", "v", "F", "R", "F_step"), (x, v, F, R, F_step),
-                                   c["sums"]):
+    """Stop unless the C record sums match numba's arrays to TOLERANCE."""
+    pairs = []
+    for label, array, total in zip(("x", "v", "F", "R"), outputs, c["sums"]):
         # Summed in a different order: compare against the magnitude of what was summed.
         pairs.append((f"sum of {label}", total, array.sum(), np.abs(array).sum()))
     for label, value, ref, scale in pairs:

@@ -100,6 +100,8 @@ def _assert_one_line_error(done, pattern, status=2):
     (["run", "paper-vehicle", "--steps", "0"], r"--steps"),
     (["run", "paper-vehicle", "--t-end", "5 kg"], r"'--t-end': '5 kg' has the wrong unit"),
     (["run", "paper-vehicle", "--t-end", "0"], r"'--t-end': expected a time > 0 s"),
+    (["run", "paper-vehicle", "--t-end", "nan"], r"'--t-end': 'nan s' is not a finite number"),
+    (["run", "paper-vehicle", "--steps", "100000000000"], r"GiB for the trajectory"),
     (["run", "paper-vehicle", "--stpes", "10"], r"No such option '--stpes'. Did you mean '--steps'\?"),
     (["show", "paper-vehicel"], r"did you mean 'paper-vehicle'\?"),
     (["plot"], r"No such command 'plot'"),
@@ -146,3 +148,9 @@ def test_out_that_is_a_file_is_refused(tmp_path):
     target.write_text("keep")
     _assert_one_line_error(run_cli("run", "paper-vehicle", "--out", target), r"not a folder")
     assert target.read_text() == "keep"
+
+
+def test_a_bare_end_time_in_any_float_notation_is_seconds(tmp_path):
+    out = tmp_path / "o"
+    assert main(["run", "paper-vehicle", "--out", str(out), "--steps", "1000", "--t-end", "1e1"]) == 0
+    assert json.loads((out / "summary.json").read_text())["t_end"] == 10.0

@@ -6,11 +6,13 @@ import pytest
 from tilldyn.metrics import METRICS, V_MOVING, compute, units_of
 
 
-def _run(v, F_step, h=0.1, mass=2.0):
+def _run(v, F, h=0.1, mass=2.0):
+    """Metrics of a hand-made run; the terms take 60% and 39% of the traction."""
     t = h * np.arange(len(v))
     x = np.concatenate(([0.0], np.cumsum(h * (v[1:] + v[:-1]) / 2)))
-    energy = np.array([100.0, 60.0, 39.0])
-    return t, x, compute(t, x, v, np.asarray(F_step, float), energy, mass, ["a", "b"])
+    F = 100.0 * np.asarray(F, float)
+    R = np.column_stack([0.6 * F, 0.39 * F])
+    return t, x, compute(t, x, v, F, R, mass, ["a", "b"])
 
 
 def test_start_stop_cut_off_and_reverse_travel():
@@ -27,9 +29,12 @@ def test_start_stop_cut_off_and_reverse_travel():
     assert m["t_stop"] == pytest.approx(0.6 + (0.5 - V_MOVING) / 0.5 * 0.1)
     assert m["stop_time"] == pytest.approx(m["t_stop"] - 0.5)
     assert m["stop_distance"] == pytest.approx(np.interp(m["t_stop"], t, x) - x[5])
-    assert m["work_traction"] == 100.0 and m["energy_a"] == 60.0 and m["energy_b"] == 39.0
+    work = 100.0 * (x[5] - x[0])  # applied force times displacement, step by step
+    assert m["work_traction"] == pytest.approx(work)
+    assert m["energy_a"] == pytest.approx(0.6 * work)
+    assert m["energy_b"] == pytest.approx(0.39 * work)
     assert m["kinetic_final"] == pytest.approx(0.5 * 2.0 * 0.04)
-    assert m["energy_residual"] == pytest.approx(100 - 99 - 0.04)
+    assert m["energy_residual"] == pytest.approx(0.01 * work - 0.04)
 
 
 def test_zero_traction_that_ends_before_the_stop_is_not_the_cut_off():
@@ -38,6 +43,13 @@ def test_zero_traction_that_ends_before_the_stop_is_not_the_cut_off():
     F = [1, 1, 0, 1, 1, 0, 0, 0, 0]
     _, _, m = _run(v, F)
     assert m["t_cutoff"] == pytest.approx(0.5)
+
+
+def test_a_stall_against_too_weak_a_traction_is_a_stop_without_cut_off():
+    v = np.array([0., .5, 1.0, .6, .2, 0.0, 0.0, 0.0])
+    t, x, m = _run(v, [1, 1, 1, 1, 1, 1, 1])
+    assert m["t_stop"] == pytest.approx(0.4 + (0.2 - V_MOVING) / 0.2 * 0.1)
+    assert m["t_cutoff"] is None and m["stop_time"] is None and m["stop_distance"] is None
 
 
 def test_never_moves_never_cut_off_and_never_stops():

@@ -83,6 +83,11 @@ BAD = [
     (('L = "6 m"', 'L = "-6 m"'), r"\[traction\] L: must be greater than 0 m"),
     (('steps = 140000', 'steps = "many"'), r"steps: expected a whole number of at least 1"),
     (('steps = 140000', 'steps = true'), r"steps: expected a whole number of at least 1, got true"),
+    (('gamma = "0.5 Hz"', 'gamma = "30 rpm"'), r"gamma: '30 rpm' has an angle in its unit, "
+                                               r"which is ambiguous here; expected a frequency"),
+    (('phi = 0.35', 'phi = "20 degree"'), r"phi: '20 degree' has an angle in its unit"),
+    (('g = "9.81 m/s^2"', 'g = "9.81 m"'), r"g: '9.81 m' has the wrong unit; expected an "
+                                           r"acceleration such as '9.81 m/s\^2'"),
     (('model = "goriachkin"', 'model = 1'), r"#2 model: expected text in quotes, got 1"),
 ]
 
@@ -159,3 +164,8 @@ def test_a_scenario_without_resistance_rolls_freely():
     text = edited("paper-vehicle", ('[[resistance]]\nmodel = "tyre_friction"     '
                                     '# (M + m) g phi, eqs. (4)-(5)\nphi = 0.35\n', ''))
     assert loads(text).terms() == []
+
+
+def test_a_folder_is_not_a_scenario(tmp_path):
+    with pytest.raises(InputError, match=r": is a folder; expected a scenario .toml file"):
+        load(tmp_path)

@@ -44,6 +44,10 @@ def test_arguments_override_the_scenario():
     (dict(t_end=-1.0), r"t_end: expected a finite time > 0 s"),
     (dict(t_end=float("inf")), r"t_end: expected a finite time > 0 s"),
     (dict(thin=0), r"thin: expected a whole number"),
+    (dict(t_end="5 kg"), r"t_end: '5 kg' has the wrong unit; expected a time"),
+    (dict(t_end=1e-320), r"too small a step"),
+    (dict(steps=10**11), r"steps: 100000000000 steps need \S+ GiB for the trajectory; "
+                         r"this machine holds at most about [0-9]+ steps"),
 ])
 def test_bad_arguments(kwargs, message):
     with pytest.raises(InputError, match=message):
@@ -59,9 +63,26 @@ def test_acceleration_is_the_equation_of_motion_at_each_state():
 
 def test_coarse_steps_say_that_chattering_blurs_start_and_stop():
     fine = simulate(load("paper-goriachkin"))
-    assert fine.notes == ()
+    assert not any("chattering" in note for note in fine.notes)
     coarse = simulate(load("paper-goriachkin"), steps=14_000)
-    (note,) = coarse.notes
+    note = coarse.notes[0]
     assert "chattering of the gated static terms (up to 4.6 mm/s) exceeds the 1 mm/s" in note
-    assert coarse.summary()["notes"] == [note]
-    assert simulate(load("paper-goriachkin"), variant="classic", steps=14_000).notes == ()
+    assert coarse.summary()["notes"] == list(coarse.notes)
+    classic = simulate(load("paper-goriachkin"), variant="classic", steps=14_000)
+    assert classic.notes == ()
+
+
+def test_modified_creep_after_the_stop_is_noted():
+    result = simulate(load("paper-goriachkin"))
+    (note,) = result.notes
+    creep = -result.metrics["v_final"]
+    assert 0 < creep <= result.h * 15225.0 / 3310.0  # within the chattering bound
+    assert f"creeps backwards at {creep * 1e3:.3g} mm/s" in note
+    after = result.t > result.metrics["t_stop"] + 0.1
+    np.testing.assert_allclose(np.diff(result.x[after]) / np.diff(result.t[after]), -creep,
+                               rtol=1e-4)  # eps v^2, even, adds a trace
+
+
+def test_end_time_with_its_unit():
+    result = simulate(load("paper-vehicle"), steps=1200, t_end="0.2 min")
+    assert result.t_end == pytest.approx(12.0)

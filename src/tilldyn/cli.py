@@ -10,8 +10,17 @@ import click
 from tilldyn import __version__, presets, units
 from tilldyn.errors import InputError, TilldynError, hint
 
-_NONE_MEANS = {"t_start": "never moves", "t_cutoff": "not cut off", "t_stop": "never stops",
-               "stop_time": "never stops", "stop_distance": "never stops"}
+_NONE_MEANS = {"t_start": "never moves", "t_cutoff": "not cut off", "t_stop": "never stops"}
+
+
+def _cell(key: str, metrics: dict) -> str:
+    """A metric as the table shows it; what an absent one means, in words."""
+    value = metrics.get(key)
+    if value is not None:
+        return f"{value:.6g}"
+    if key in ("stop_time", "stop_distance"):  # no stop, or a stop without a cut-off
+        return _NONE_MEANS["t_stop" if metrics["t_stop"] is None else "t_cutoff"]
+    return _NONE_MEANS.get(key, "-")
 
 
 class _Time(click.ParamType):
@@ -20,12 +29,16 @@ class _Time(click.ParamType):
     name = "TIME"
 
     def convert(self, value, param, ctx):
-        text = value if any(c.isalpha() for c in str(value)) else f"{value} s"
+        try:
+            float(value)
+            text = f"{value} s"  # a bare number, "1e1" included, is seconds
+        except ValueError:
+            text = value
         try:
             seconds = units.to_si(text, units.TIME)
         except ValueError as error:
             self.fail(str(error), param, ctx)
-        if seconds <= 0:
+        if not seconds > 0:
             self.fail(f"expected a time > 0 s, got {value!r}", param, ctx)
         return seconds
 
@@ -56,9 +69,7 @@ def _metrics_table(title: str, columns: dict[str, dict]):
         table.add_column(label, justify="right")
     unit_of = units_of([k.removeprefix("energy_") for k in first if k.startswith("energy_")])
     for key in first:
-        cells = [columns[label].get(key) for label in columns]
-        table.add_row(key, unit_of.get(key, ""),
-                      *(_NONE_MEANS.get(key, "-") if c is None else f"{c:.6g}" for c in cells))
+        table.add_row(key, unit_of.get(key, ""), *(_cell(key, columns[label]) for label in columns))
     return table
 
 
@@ -188,6 +199,9 @@ def main(argv=None) -> int:
         return error.exit_code
     except click.exceptions.Exit as done:
         return done.exit_code
+    except OSError as error:  # the disk filled, a folder vanished: the outputs were not kept
+        click.echo(f"tilldyn: error: {error.filename or ''}: {error.strerror}", err=True)
+        return 1
     except click.Abort:
         click.echo("tilldyn: interrupted", err=True)
         return 130

@@ -33,7 +33,7 @@ METRICS = (
     Metric("x_final", "m", "final position"),
     Metric("v_final", "m/s", "final speed"),
     Metric("t_cutoff", "s", "time traction is cut off for the stop"),
-    Metric("t_stop", "s", "time the aggregate stops (v <= 1 mm/s after the cut-off)"),
+    Metric("t_stop", "s", "time the aggregate stops (first v <= 1 mm/s after the start)"),
     Metric("stop_time", "s", "time from traction cut-off to stop"),
     Metric("stop_distance", "m", "distance from traction cut-off to stop"),
     Metric("work_traction", "J", "work done by traction"),
@@ -51,26 +51,29 @@ def _crossing(t, y, k, level):
     return float(t[k - 1] + (level - y0) / (y1 - y0) * (t[k] - t[k - 1]))
 
 
-def _stop(t, x, v, F_step, moving_from):
+def _stop(t, x, v, F, moving_from):
     """``(t_cutoff, t_stop, x_cutoff, x_stop)`` of the stop, any of them None.
 
-    The stop is the first fall of v to 1 mm/s, after the start, during a run of steps with
-    zero traction; the cut-off is where that run begins. Runs of zero traction that end
-    before the aggregate stops (a relay law's chattering) are not cut-offs. `F_step` is each
+    The stop is the first fall of v to 1 mm/s after the start. The cut-off is where the run
+    of steps with zero traction that leads into it begins: runs of zero traction that end
+    before the aggregate stops (a relay law's chattering) are not cut-offs, and an aggregate
+    that stalls against a traction too weak to move it has stopped without one. `F` is each
     step's traction as the integrator applied it, so traction hidden inside a step counts.
     """
-    off = F_step == 0.0
+    off = F == 0.0
     begins = np.flatnonzero(off & np.concatenate(([True], ~off[:-1])))
     begin_of = np.zeros(len(off), dtype=np.int64)
     begin_of[begins] = begins
     begin_of = np.maximum.accumulate(begin_of)
     falls = np.flatnonzero((v[1:] <= V_MOVING) & (v[:-1] > V_MOVING))  # during step k
-    falls = falls[(falls >= moving_from) & off[falls]]
+    falls = falls[falls >= moving_from]
     if len(falls):
         k = falls[0]
-        b = begin_of[k]
         t_stop = _crossing(t, v, k + 1, V_MOVING)
         x_stop = float(np.interp(t_stop, t[k:k + 2], x[k:k + 2]))
+        if not off[k]:
+            return None, t_stop, None, x_stop
+        b = begin_of[k]
         return float(t[b]), t_stop, float(x[b]), x_stop
     if len(off) and off[-1] and begin_of[-1] >= moving_from:
         b = begin_of[-1]
@@ -78,45 +81,54 @@ def _stop(t, x, v, F_step, moving_from):
     return None, None, None, None
 
 
-def compute(t, x, v, F_step, energy, mass, names) -> dict[str, float | None]:
+def compute(t, x, v, F, R, mass, names) -> dict[str, float | None]:
     """All metrics of a run.
 
     Parameters
     ----------
-    t, x, v : ndarray
+    t, x, v : ndarray, shape (N + 1,)
         Time [s], position [m] and speed [m/s] at every step.
-    F_step : ndarray
-        Each step's traction [N], its stages weighted as the integrator weights them.
-    energy : ndarray
-        Work of traction [J], then the energy taken by each term [J] (the kernel's quadrature).
+    F : ndarray, shape (N,)
+        The traction each step applied [N] (its stages weighted as the integrator weights them).
+    R : ndarray, shape (N, n_terms)
+        Likewise, each term's resistance [N].
     mass : float
         ``M + m`` [kg].
     names : sequence of str
         The terms' labels, for ``energy_<name>``.
+
+    Notes
+    -----
+    Work and dissipated energy are each step's applied force times its displacement,
+    ``sum_k F_k (x_{k+1} - x_k)``: with the applied forces the integrator's own, the balance
+    ``W - sum D - m v^2 / 2`` closes but for the method's error.
     """
     moving = np.flatnonzero(v > V_MOVING)
     start = int(moving[0]) if len(moving) else None
     k_min = int(np.argmin(v))
-    t_cut, t_stop, x_cut, x_stop = _stop(t, x, v, F_step, start if start is not None else len(t))
+    t_cut, t_stop, x_cut, x_stop = _stop(t, x, v, F, start if start is not None else len(t))
+    dx = np.diff(x)
+    work = float(F @ dx)
+    dissipated = R.T @ dx
     kinetic = 0.5 * mass * float(v[-1]) ** 2
     out = {
         "t_start": _crossing(t, v, start, V_MOVING) if start is not None else None,
         "min_v": float(v[k_min]),
         "t_min_v": float(t[k_min]),
         "min_x": float(np.min(x)),
-        "reverse_travel": float(np.sum(np.maximum(-np.diff(x), 0.0))),
+        "reverse_travel": float(np.sum(np.maximum(-dx, 0.0))),
         "max_v": float(np.max(v)),
         "x_final": float(x[-1]),
         "v_final": float(v[-1]),
         "t_cutoff": t_cut,
         "t_stop": t_stop,
-        "stop_time": t_stop - t_cut if t_stop is not None else None,
-        "stop_distance": x_stop - x_cut if x_stop is not None else None,
-        "work_traction": float(energy[0]),
+        "stop_time": t_stop - t_cut if None not in (t_stop, t_cut) else None,
+        "stop_distance": x_stop - x_cut if None not in (x_stop, x_cut) else None,
+        "work_traction": work,
         "kinetic_final": kinetic,
-        "energy_residual": float(energy[0] - np.sum(energy[1:]) - kinetic),
+        "energy_residual": float(work - dissipated.sum() - kinetic),
     }
-    out.update({f"energy_{name}": float(e) for name, e in zip(names, energy[1:])})
+    out.update({f"energy_{name}": float(e) for name, e in zip(names, dissipated)})
     return out
 
 

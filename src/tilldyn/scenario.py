@@ -133,6 +133,8 @@ def load(source: str | Path) -> Scenario:
         except (OSError, UnicodeDecodeError) as error:
             raise InputError(f"{path}: cannot read it as text ({error})") from None
         return loads(text, where=str(path), base=path.parent)
+    if path.is_dir():
+        raise InputError(f"{path}: is a folder; expected a scenario .toml file or a preset name")
     name = str(source)
     if name in presets.names():
         return loads(presets.text(name), where=f"preset:{name}", base=Path("."))
@@ -223,7 +225,7 @@ def _describe(cls: type[Section], error: dict) -> str:
         return f"{field}: unknown field{hint(field, fields, 'fields here are')}"
     if kind == "missing":
         dim = cls.dims().get(field)
-        expected = f"; expected a {dim.label} such as '{dim.example}'" if dim else ""
+        expected = f"; expected {dim.article} {dim.label} such as '{dim.example}'" if dim else ""
         return f"{field}: missing value{expected}"
     if kind == "string_type":
         return f"{field}: expected text in quotes, got {toml_repr(error['input'])}"

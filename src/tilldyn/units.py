@@ -44,6 +44,11 @@ class Dim:
     def dimensionless(self) -> bool:
         return self.si == ""
 
+    @property
+    def article(self) -> str:
+        """``a`` or ``an``, as the label needs (``an acceleration``)."""
+        return "an" if self.label[0] in "aeiou" else "a"
+
 
 NUMBER = Dim("pure number", "", "0.35")
 MASS = Dim("mass", "kg", "3200 kg")
@@ -98,7 +103,7 @@ def to_si(value, dim: Dim) -> float:
     ValueError
         With one line saying what is wrong and what would be right.
     """
-    expect = f"expected a {dim.label} such as '{dim.example}'"
+    expect = f"expected {dim.article} {dim.label} such as '{dim.example}'"
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
         raise ValueError(f"{toml_repr(value)} is not a value; {expect}")
     if isinstance(value, (int, float)):
@@ -114,6 +119,10 @@ def to_si(value, dim: Dim) -> float:
         except Exception:
             raise ValueError(f"cannot read '{value}' as a quantity; {expect}") from None
         target = ureg.Quantity(1, dim.si or "")
+        if "radian" in str(quantity.to_base_units().units):
+            # pint counts angles as pure numbers: "30 rpm" would be 3.14 1/s, not 0.5 Hz.
+            raise ValueError(f"'{value}' has an angle in its unit, which is ambiguous here; "
+                             f"{expect}")
         if quantity.dimensionality != target.dimensionality:
             if quantity.dimensionless:
                 raise ValueError(f"'{value}' has no unit; {expect}")

@@ -1,6 +1,7 @@
 """RK4 against closed-form solutions derived by hand, its order, and another solver."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -52,7 +53,13 @@ def test_constant_traction_against_linear_resistance():
     np.testing.assert_allclose(result.v, F / b * decay, rtol=0, atol=1e-11)
     np.testing.assert_allclose(result.x, F / b * result.t - F * m / b**2 * decay, rtol=0,
                                atol=1e-10)
-    np.testing.assert_allclose(result.forces["polynomial"], b * result.v, rtol=1e-12)
+    # The force applied over a step is its stage average; for b v that is b times the step's
+    # mean speed, (x_{k+1} - x_k) / h, exactly; the last row is the force at the last state.
+    applied = result.forces["polynomial"]
+    np.testing.assert_allclose(applied[:-1], b * np.diff(result.x) / result.h, rtol=1e-9)
+    assert applied[-1] == pytest.approx(b * result.v[-1], rel=1e-14)
+    np.testing.assert_allclose(result.a[:-1], np.diff(result.v) / result.h, rtol=1e-9,
+                               atol=1e-12)
 
 
 def _quadratic_drag(steps):
@@ -112,5 +119,10 @@ def test_a_state_that_turns_non_finite_stops_with_time_and_state():
     # A negative linear coefficient makes the speed grow as e^{100 t}: past double range in 10 s.
     scenario = minimal('[[resistance]]\nmodel = "polynomial"\ncoefficients = ["0 N", "-1e5 N*s/m"]',
                        'law = "constant"\nF = "3 kN"', steps=1000, t_end=10.0)
-    with pytest.raises(RunError, match=r"non-finite at t = [0-9.]+ s .*x = .* v = "):
+    with pytest.raises(RunError) as caught:
         simulate(scenario)
+    found = re.search(r"non-finite at t = (\S+) s \(step (\d+) of 1000; last finite state "
+                      r"x = (\S+) m, v = (\S+) m/s\)", str(caught.value))
+    t, step, x, v = float(found[1]), int(found[2]), float(found[3]), float(found[4])
+    assert t == pytest.approx(step * 0.01)
+    assert math.isfinite(x) and math.isfinite(v) and v > 1e250  # finite, and about to overflow

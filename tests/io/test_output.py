@@ -35,6 +35,11 @@ def test_a_failure_midway_leaves_nothing(tmp_path):
             write_json(outputs.path("a.json"), {})
             raise RuntimeError("the second output failed")
     assert not out.exists()
+    deep = tmp_path / "a" / "b" / "c"
+    with pytest.raises(RuntimeError):
+        with Outputs(deep, ["a.json"]):
+            raise RuntimeError
+    assert not (tmp_path / "a").exists()  # every folder it made is gone again
     existing = tmp_path / "old"
     existing.mkdir()
     (existing / "keep.txt").write_text("mine")

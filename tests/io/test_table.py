@@ -25,6 +25,7 @@ def test_units_in_the_header_convert_to_si(write):
     ("t [s],F [N]\n0,1\n", r"a series needs at least 2 rows, found 1"),
     ("t [s],F [m]\n0,1\n1,2\n", r"column 'F \[m\]': the unit is not a force; write it like 'F \[kN\]'"),
     ("", r"the file is empty"),
+    ("t [s],F [N]\n0,1\n1,-2\n", r"row 3, column 'F': traction must be at least 0 N"),
 ])
 def test_bad_series_files_say_which_row_or_column(write, text, message):
     path = write("F.csv", text)

@@ -15,7 +15,7 @@ _WEIGHT = (1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0)
 
 @njit(cache=True, nogil=True)
 def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p, kind,
-              x_out, v_out, F_out, R_out, F_step, energy):
+              x_out, v_out, F_out, R_out):
     """Integrate N steps of size h from rest (paper eq. 2), recording every step.
 
     Parameters
@@ -34,21 +34,26 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
         Knot times [s] and forces [N] of a ``SERIES`` law.
     C, variant, v_s, first, c, p, kind : ndarray
         The resistance terms (see ``forces``).
-    x_out, v_out, F_out : ndarray, shape (N + 1,)
-        Filled with position [m], speed [m/s] and traction [N] at ``t_k = k h``.
+    x_out, v_out : ndarray, shape (N + 1,)
+        Filled with position [m] and speed [m/s] at ``t_k = k h``.
+    F_out : ndarray, shape (N + 1,)
+        Filled with the traction [N] applied over the step from ``t_k``: its four stages
+        weighted as RK4 weights them, so that ``v_{k+1} = v_k + h (F_out[k] - sum R_out[k]) / mass``.
+        Row N holds the traction at the last state.
     R_out : ndarray, shape (N + 1, n_terms)
-        Filled with each term's resistance [N] at ``t_k``.
-    F_step : ndarray, shape (N,)
-        Filled with each step's mean traction, the stages weighted as RK4 weights them [N].
-    energy : ndarray, shape (n_terms + 1,)
-        Filled with the work done by traction [J] (``energy[0]``) and the energy taken by
-        each term [J] (``energy[1:]``), by the method's own quadrature of the powers.
+        Filled likewise with each term's applied resistance [N].
 
     Returns
     -------
     int
         The number of steps taken: N, or the step at which the state turned non-finite
         (the last one recorded).
+
+    Notes
+    -----
+    Where a force switches within a step (a gated static term at ``v = 0``, the relay law at
+    ``v = v_min``) the applied value is what the step felt; the force at ``t_k`` alone can be
+    far from it while a fixed step chatters along a switching surface.
     """
     n = C.shape[0]
     n_parts = first[n]
@@ -59,16 +64,19 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
     v = 0.0
     for k in range(N + 1):
         t = k * h
+        x_out[k] = x
+        v_out[k] = v
+        F_applied = 0.0
         dx = 0.0
         dv = 0.0
-        F_mean = 0.0
         ts, xs, vs = t, x, v
         for s in range(4):
+            # The last state is recorded, not stepped from: its stage 0 alone, in full.
+            weight = 1.0 if k == N else _WEIGHT[s]
             if law == codes.SERIES:
                 F, knot = interpolate(ts, knot, series_t, series_f)
             else:
                 F = law_force(law, ts, xs, vs, q0, q1, q2, q3, q4, q5, q6, q7)
-            w = 0.0 if k == N else _WEIGHT[s] * h  # the last state is recorded, not stepped
             # Powers first, then the terms: a call to pow inside the term loop, even one never
             # taken, made the compiler keep the running sum in memory (1.5x the whole step).
             for j in range(n_parts):
@@ -78,26 +86,25 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
                 force = static_part(vs, C[i], variant[i], v_s[i])
                 for j in range(first[i], first[i + 1]):
                     force += c[j] * powers[j]
+                # Set at stage 0, added to after: a loop of its own to clear the row cost 20%.
                 if s == 0:
-                    R_out[k, i] = force
-                energy[i + 1] += w * force * vs
+                    R_out[k, i] = weight * force
+                else:
+                    R_out[k, i] += weight * force
                 R += force
-            if s == 0:
-                x_out[k] = x
-                v_out[k] = v
-                F_out[k] = F
-                if k == N:
-                    return N
+            F_applied += weight * F
+            if k == N:
+                break
             a = (F - R) / mass
-            energy[0] += w * F * vs
-            F_mean += _WEIGHT[s] * F
-            dx += _WEIGHT[s] * vs
-            dv += _WEIGHT[s] * a
+            dx += weight * vs
+            dv += weight * a
             if s < 3:
                 ts = t + _NODE[s + 1] * h
                 xs = x + _NODE[s + 1] * h * vs
                 vs = v + _NODE[s + 1] * h * a
-        F_step[k] = F_mean
+        F_out[k] = F_applied
+        if k == N:
+            return N
         x += h * dx
         v += h * dv
         if abs(v) < 1e-300:
@@ -110,6 +117,5 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
 
 
 def allocate(N: int, n_terms: int):
-    """Output arrays for :func:`integrate`: ``x, v, F, R, F_step, energy``."""
-    return (np.empty(N + 1), np.empty(N + 1), np.empty(N + 1), np.empty((N + 1, n_terms)),
-            np.empty(N), np.zeros(n_terms + 1))
+    """Output arrays for :func:`integrate`: ``x, v, F, R``."""
+    return np.empty(N + 1), np.empty(N + 1), np.empty(N + 1), np.empty((N + 1, n_terms))

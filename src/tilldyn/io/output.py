@@ -59,7 +59,8 @@ class Outputs:
     Parameters
     ----------
     out : Path
-        The output folder; created if missing (and removed again if the command fails).
+        The output folder; created, with any missing parents, if missing (and removed again
+        if the command fails).
     names : iterable of str
         The file names the command will write.
     force : bool
@@ -81,7 +82,7 @@ class Outputs:
         if taken and not force:
             raise InputError(f"--out {self.out}: {taken[0]} exists; pass --force to replace "
                              "tilldyn's files there, or choose another folder")
-        self._created = False
+        self._created: Path | None = None
         self._staging: Path | None = None
 
     def path(self, name: str) -> Path:
@@ -92,7 +93,9 @@ class Outputs:
 
     def __enter__(self) -> "Outputs":
         try:
-            self._created = not self.out.exists()
+            # The outermost folder this creates, to remove again if the command fails.
+            missing = [p for p in (self.out, *self.out.parents) if not p.exists()]
+            self._created = missing[-1] if missing else None
             self.out.mkdir(parents=True, exist_ok=True)
             self._staging = Path(tempfile.mkdtemp(prefix=".tilldyn-", dir=self.out))
         except OSError as error:
@@ -106,5 +109,5 @@ class Outputs:
                     os.replace(self._staging / name, self.out / name)
         finally:
             shutil.rmtree(self._staging, ignore_errors=True)
-            if kind is not None and self._created:
-                shutil.rmtree(self.out, ignore_errors=True)
+            if kind is not None and self._created is not None:
+                shutil.rmtree(self._created, ignore_errors=True)

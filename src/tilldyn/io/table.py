@@ -119,4 +119,8 @@ def read_series(path: Path, time_column=None, force_column=None) -> tuple[np.nda
     if np.any(steps <= 0):
         r = int(np.argmax(steps <= 0)) + 3
         raise InputError(f"{path}: row {r}, column '{t.name}': time must increase row by row")
+    if np.any(F_si < 0):
+        r = int(np.argmax(F_si < 0)) + 2
+        raise InputError(f"{path}: row {r}, column '{F.name}': traction must be at least 0 N "
+                         "(braking is not modelled)")
     return np.ascontiguousarray(t_si), np.ascontiguousarray(F_si)
