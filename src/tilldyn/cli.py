@@ -125,7 +125,8 @@ def paper(out, force, steps, thin):
         write_json(outputs.path("summary.json"),
                    {preset: {v: r.summary() for v, r in runs.items()}
                     for preset, runs in results.items()})
-    notes = dict.fromkeys(n for runs in results.values() for r in runs.values() for n in r.notes)
+    notes = [f"{preset} ({variant}): {note}" for preset, runs in results.items()
+             for variant, result in runs.items() for note in result.notes]
     _print(*(_metrics_table(f"{fig}: {preset}",
                             {v: r.metrics for v, r in results[preset].items()})
              for fig, preset in FIGURES.items()),
