@@ -13,11 +13,18 @@ C = 1234.5
 
 @pytest.mark.parametrize("v", [-2.0, -1e-9, 0.0, 1e-9, 3.0])
 def test_static_part_of_each_variant(v):
-    assert static_part(v, C, codes.CLASSIC, 0.01) == C
+    assert static_part(v, v, C, codes.CLASSIC, 0.01) == C
     # H(0) = 0 (DESIGN.md reading 2)
-    assert static_part(v, C, codes.MODIFIED, 0.01) == (C if v > 0 else 0.0)
-    assert static_part(v, C, codes.SMOOTH, 0.01) == pytest.approx(C * math.tanh(v / 0.01),
-                                                                   rel=1e-15, abs=1e-300)
+    assert static_part(v, v, C, codes.MODIFIED, 0.01) == (C if v > 0 else 0.0)
+    assert static_part(v, v, C, codes.EXACT, 0.01) == (math.copysign(C, v) if v else 0.0)
+    assert static_part(v, v, C, codes.SMOOTH, 0.01) == pytest.approx(C * math.tanh(v / 0.01),
+                                                                      rel=1e-15, abs=1e-300)
+
+
+def test_the_side_picks_the_branch_of_a_switching_static_part():
+    assert static_part(0.0, 1.0, C, codes.MODIFIED, 0.01) == C
+    assert static_part(0.0, -1.0, C, codes.EXACT, 0.01) == -C
+    assert static_part(0.0, 1.0, C, codes.EXACT, 0.01) == C
 
 
 @pytest.mark.parametrize("v", [-1.7, -0.3, 0.0, 0.4, 2.5])
@@ -40,7 +47,7 @@ RELAY = dict(alpha=2.0, beta=0.05, gamma=0.5, v_min=0.99, t_max=10.0, c=0.85, L=
 
 
 def _relay(t, x, v):
-    return relay(t, x, v, *RELAY.values())
+    return relay(t, t, x, v, *RELAY.values())
 
 
 def test_relay_branches():
@@ -56,12 +63,15 @@ def test_relay_branches():
 
 
 def test_constant_and_ramp_laws():
-    assert law_force(codes.CONSTANT, 1.0, 0, 0, 500.0, 2.0, 0, 0, 0, 0, 0, 0) == 500.0
-    assert law_force(codes.CONSTANT, 2.0, 0, 0, 500.0, 2.0, 0, 0, 0, 0, 0, 0) == 0.0
-    ramp = [codes.RAMP, None, 0, 0, 900.0, 3.0, 5.0, 0, 0, 0, 0, 0]
+    assert law_force(codes.CONSTANT, 1.0, 1.0, 0, 0, 500.0, 2.0, 0, 0, 0, 0, 0, 0) == 500.0
+    assert law_force(codes.CONSTANT, 2.0, 2.0, 0, 0, 500.0, 2.0, 0, 0, 0, 0, 0, 0) == 0.0
     for t, expected in ((0.0, 0.0), (1.5, 450.0), (3.0, 900.0), (4.9, 900.0), (5.0, 0.0)):
-        ramp[1] = t
-        assert law_force(*ramp) == pytest.approx(expected)
+        assert law_force(codes.RAMP, t, t, 0, 0, 900.0, 3.0, 5.0, 0, 0, 0, 0, 0) == \
+            pytest.approx(expected)
+    # The branch comes from tb: the ramp's line evaluated past its end, as an event solver
+    # integrating up to the ramp's end needs it.
+    assert law_force(codes.RAMP, 3.5, 2.9, 0, 0, 900.0, 3.0, 5.0, 0, 0, 0, 0, 0) == \
+        pytest.approx(1050.0)
 
 
 def test_interpolation_matches_numpy_from_any_start_knot():
@@ -70,6 +80,6 @@ def test_interpolation_matches_numpy_from_any_start_knot():
     rng = np.random.default_rng(1)
     for t in rng.uniform(-1.0, 8.0, 200):
         for knot in range(len(times) - 1):
-            value, found = interpolate(t, knot, times, values)
+            value, found = interpolate(t, t, knot, times, values)
             assert value == pytest.approx(np.interp(t, times, values), abs=1e-12)
             assert 0 <= found <= len(times) - 2

@@ -18,16 +18,19 @@ from tilldyn.core import codes
 
 
 @njit(cache=True)
-def static_part(v, C, variant, v_s):
+def static_part(v, side, C, variant, v_s):
     """The static part of a term at speed `v` [N] (DESIGN.md variants table).
 
-    ``classic``: C; ``modified``: C H(v) with H(0) = 0 (paper eqs. 5, 7, 10);
-    ``smooth``: C tanh(v / v_s).
+    ``classic``: C; ``modified``: C H(v) with H(0) = 0 (paper eqs. 5, 7, 10); ``exact``:
+    C sign(v); ``smooth``: C tanh(v / v_s). `side` is the speed whose sign the switches read:
+    `v` itself for a fixed step, +-1 for a side of ``v = 0`` when events are located.
     """
     if variant == codes.CLASSIC:
         return C
     if variant == codes.MODIFIED:
-        return C if v > 0.0 else 0.0
+        return C if side > 0.0 else 0.0
+    if variant == codes.EXACT:
+        return C if side > 0.0 else (-C if side < 0.0 else 0.0)
     u = v / v_s
     # tanh(u) = u to double precision here; it also spares tanh the subnormal speeds of a
     # smooth stop, which it takes a hundred times longer over.
@@ -47,53 +50,59 @@ def power_of_speed(v, p, kind):
 
 
 @njit(cache=True)
-def relay(t, x, v, alpha, beta, gamma, v_min, t_max, c, L, R_s):
+def relay(t, tb, xb, vb, alpha, beta, gamma, v_min, t_max, c, L, R_s):
     """The paper's relay traction law F_t [N], eqs. (11)-(12).
 
     Zero once ``x > L``; else ``alpha R_s t`` while ``v <= v_min``;
     ``(1 + beta sin(2 pi gamma t)) R_s`` while ``v > v_min`` and ``t < c t_max``; else zero.
+    The branch is read from ``(tb, xb, vb)``, the formula from `t` (see :func:`law_force`).
     """
-    if x > L:
+    if xb > L:
         return 0.0
-    if v <= v_min:
+    if vb <= v_min:
         return alpha * R_s * t
-    if t < c * t_max:
+    if tb < c * t_max:
         return (1.0 + beta * math.sin(2.0 * math.pi * gamma * t)) * R_s
     return 0.0
 
 
 @njit(cache=True)
-def law_force(law, t, x, v, q0, q1, q2, q3, q4, q5, q6, q7):
-    """Traction F_t(t, x, v) [N] of a law given by parameters alone (all but ``SERIES``).
+def law_force(law, t, tb, xb, vb, q0, q1, q2, q3, q4, q5, q6, q7):
+    """Traction F_t [N] of a law given by parameters alone (all but ``SERIES``).
 
     ``RELAY``: ``q = (alpha, beta, gamma, v_min, t_max, c, L, R_s)``;
     ``CONSTANT``: ``(F, until)``; ``RAMP``: ``(hold, ramp_time, until)``.
+
+    Its branch is chosen by ``(tb, xb, vb)`` and its formula evaluated at time `t`: a fixed
+    step passes the state itself; a solver that locates events passes values that name the
+    side of each switching surface it integrates on, so the law does not switch mid-step.
     """
     if law == codes.RELAY:
-        return relay(t, x, v, q0, q1, q2, q3, q4, q5, q6, q7)
+        return relay(t, tb, xb, vb, q0, q1, q2, q3, q4, q5, q6, q7)
     if law == codes.CONSTANT:
-        return q0 if t < q1 else 0.0
+        return q0 if tb < q1 else 0.0
     # codes.RAMP
-    if t >= q2:
+    if tb >= q2:
         return 0.0
-    return q0 * min(t / q1, 1.0)
+    return q0 * t / q1 if tb < q1 else q0
 
 
 @njit(cache=True)
-def interpolate(t, knot, times, values):
-    """Linear interpolation at `t` from a search start `knot`; end values held outside.
+def interpolate(t, tb, knot, times, values):
+    """Linear interpolation at `t` on the segment that holds `tb`; end values held outside.
 
-    Returns ``(value, knot)`` with ``times[knot] <= t < times[knot + 1]`` where inside, so a
-    caller marching in time finds each next interval in a step or two.
+    Starts its search at `knot` and returns ``(value, knot)`` with
+    ``times[knot] <= tb < times[knot + 1]`` where inside, so a caller marching in time finds
+    each next segment in a step or two.
     """
     last = times.shape[0] - 1
-    while knot > 0 and t < times[knot]:
+    while knot > 0 and tb < times[knot]:
         knot -= 1
-    while knot < last - 1 and t >= times[knot + 1]:
+    while knot < last - 1 and tb >= times[knot + 1]:
         knot += 1
-    if t <= times[0]:
+    if tb <= times[0]:
         return values[0], knot
-    if t >= times[last]:
+    if tb >= times[last]:
         return values[last], knot
     w = (t - times[knot]) / (times[knot + 1] - times[knot])
     return values[knot] + w * (values[knot + 1] - values[knot]), knot

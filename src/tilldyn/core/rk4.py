@@ -74,16 +74,16 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
             # The last state is recorded, not stepped from: its stage 0 alone, in full.
             weight = 1.0 if k == N else _WEIGHT[s]
             if law == codes.SERIES:
-                F, knot = interpolate(ts, knot, series_t, series_f)
+                F, knot = interpolate(ts, ts, knot, series_t, series_f)
             else:
-                F = law_force(law, ts, xs, vs, q0, q1, q2, q3, q4, q5, q6, q7)
+                F = law_force(law, ts, ts, xs, vs, q0, q1, q2, q3, q4, q5, q6, q7)
             # Powers first, then the terms: a call to pow inside the term loop, even one never
             # taken, made the compiler keep the running sum in memory (1.5x the whole step).
             for j in range(n_parts):
                 powers[j] = power_of_speed(vs, p[j], kind[j])
             R = 0.0
             for i in range(n):
-                force = static_part(vs, C[i], variant[i], v_s[i])
+                force = static_part(vs, vs, C[i], variant[i], v_s[i])
                 for j in range(first[i], first[i + 1]):
                     force += c[j] * powers[j]
                 # Set at stage 0, added to after: a loop of its own to clear the row cost 20%.
