@@ -1,4 +1,4 @@
-"""An independent, plain-Python RK4 of the equation of motion, written from DESIGN.md alone.
+"""An independent, plain-Python RK4 of the equation of motion, written from docs/physics.md alone.
 
 It shares no code with tilldyn: the kernel is checked against it, step by step, including the
 forces each step applied and the energy each term took.
@@ -10,7 +10,7 @@ import math
 
 
 def term_force(term: dict, v: float) -> float:
-    """One term at speed `v` [N]: the DESIGN.md variants table, written out again."""
+    """One term at speed `v` [N]: the variants table of docs/physics.md, written out again."""
     C, variant, v_s = term["C"], term["variant"], term.get("v_s", 0.01)
     static = {"classic": C, "modified": C if v > 0 else 0.0,
               "smooth": C * math.tanh(v / v_s)}[variant]

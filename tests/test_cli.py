@@ -96,7 +96,7 @@ def _assert_one_line_error(done, pattern, status=2):
 
 @pytest.mark.parametrize("args, pattern", [
     (["run", "paper-vehicel"], r"did you mean 'paper-vehicle'\?"),
-    (["run", "paper-vehicle", "--variant", "exakt"], r"'--variant': unknown variant 'exakt'"),
+    (["run", "paper-vehicle", "--variant", "exakt"], r"'--variant': unknown variant 'exakt'; did you mean 'exact'"),
     (["run", "paper-vehicle", "--steps", "0"], r"--steps"),
     (["run", "paper-vehicle", "--t-end", "5 kg"], r"'--t-end': '5 kg' has the wrong unit"),
     (["run", "paper-vehicle", "--t-end", "0"], r"'--t-end': expected a time > 0 s"),
@@ -154,3 +154,19 @@ def test_a_bare_end_time_in_any_float_notation_is_seconds(tmp_path):
     out = tmp_path / "o"
     assert main(["run", "paper-vehicle", "--out", str(out), "--steps", "1000", "--t-end", "1e1"]) == 0
     assert json.loads((out / "summary.json").read_text())["t_end"] == 10.0
+
+
+def test_run_with_the_events_solver_logs_switches(tmp_path):
+    out = tmp_path / "o"
+    assert main(["run", "paper-vehicle", "--out", str(out), "--variant", "exact",
+                 "--solver", "events"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["solver"] == "events"
+    assert [e["after"] for e in summary["events"]][:3] == ["stuck", "forward", "sliding at v_min"]
+    assert summary["sliding"][0]["mode"] == "stuck"
+    assert summary["metrics"]["reverse_travel"] == 0.0
+
+
+def test_unknown_solver_is_one_line(tmp_path):
+    done = run_cli("run", "paper-vehicle", "--out", tmp_path / "o", "--solver", "event")
+    _assert_one_line_error(done, r"'--solver': unknown solver 'event'; did you mean 'events'\?")

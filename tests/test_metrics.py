@@ -11,8 +11,8 @@ def _run(v, F, h=0.1, mass=2.0):
     t = h * np.arange(len(v))
     x = np.concatenate(([0.0], np.cumsum(h * (v[1:] + v[:-1]) / 2)))
     F = 100.0 * np.asarray(F, float)
-    R = np.column_stack([0.6 * F, 0.39 * F])
-    return t, x, compute(t, x, v, F, R, mass, ["a", "b"])
+    work = float(F @ np.diff(x))
+    return t, x, compute(t, x, v, F, work, np.array([0.6, 0.39]) * work, mass, ["a", "b"])
 
 
 def test_start_stop_cut_off_and_reverse_travel():

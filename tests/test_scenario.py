@@ -83,6 +83,11 @@ BAD = [
     (('L = "6 m"', 'L = "-6 m"'), r"\[traction\] L: must be greater than 0 m"),
     (('steps = 140000', 'steps = "many"'), r"steps: expected a whole number of at least 1"),
     (('steps = 140000', 'steps = true'), r"steps: expected a whole number of at least 1, got true"),
+    (('steps = 140000', 'steps = 140000\nsolver = "event"'),
+     r"\[simulation\] solver: unknown solver 'event'; did you mean 'events'\?"),
+    (('steps = 140000', 'steps = 140000\nrtol = 0.5'), r"rtol: must be at most 0.01, got 0.5"),
+    (('steps = 140000', 'steps = 140000\nmax_events = 0'),
+     r"max_events: expected a whole number of at least 1, got 0"),
     (('gamma = "0.5 Hz"', 'gamma = "30 rpm"'), r"gamma: '30 rpm' has an angle in its unit, "
                                                r"which is ambiguous here; expected a frequency"),
     (('phi = 0.35', 'phi = "20 degree"'), r"phi: '20 degree' has an angle in its unit"),

@@ -37,7 +37,7 @@ def test_arguments_override_the_scenario():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(variant="exakt"), r"unknown variant 'exakt'; choose classic, modified or smooth"),
+    (dict(variant="frozen"), r"unknown variant 'frozen'; choose classic, exact, modified or smooth"),
     (dict(variant="clasic"), r"unknown variant 'clasic'; did you mean 'classic'\?$"),
     (dict(steps=0), r"steps: expected a whole number of at least 1, got 0"),
     (dict(steps=2.5), r"steps: expected a whole number"),

@@ -43,6 +43,15 @@ class _Time(click.ParamType):
         return seconds
 
 
+def _solver(ctx, param, value):
+    """Check --solver against the registry, naming the closest valid one."""
+    from tilldyn.solvers import SOLVERS
+
+    if value is not None and value not in SOLVERS:
+        raise click.BadParameter(f"unknown solver {value!r}{hint(value, SOLVERS)}")
+    return value
+
+
 def _variant(ctx, param, value):
     """Check --variant against the registry, naming the closest valid one."""
     from tilldyn.models import get_variant
@@ -137,13 +146,16 @@ def paper(out, force, steps, thin):
 @click.argument("scenario")
 @_out
 @click.option("--variant", default=None, callback=_variant,
-              help="classic, modified or smooth (default: the scenario's).")
+              help="classic, modified, smooth or exact (default: the scenario's).")
+@click.option("--solver", default=None, callback=_solver,
+              help="rk4 (fixed step, the paper's) or events (every switch located, exact; "
+                   "default: the scenario's).")
 @_steps
 @click.option("--t-end", "t_end", type=_Time(), default=None,
               help="End time, e.g. '20 s' (a bare number is seconds; default: the scenario's).")
 @_thin
 @_force
-def run(scenario, out, variant, steps, t_end, thin, force):
+def run(scenario, out, variant, solver, steps, t_end, thin, force):
     """Simulate SCENARIO (a TOML file or a preset name) and write its outputs to --out.
 
     Writes timeseries.csv (t,x,v,a,traction,resistance, then one column per term, SI units),
@@ -155,12 +167,14 @@ def run(scenario, out, variant, steps, t_end, thin, force):
 
     loaded = load(scenario)
     outputs = Outputs(out, ["timeseries.csv", "summary.json", "plot.png"], force)
-    result = simulate(loaded, variant=variant, steps=steps, t_end=t_end, thin=thin)
+    result = simulate(loaded, variant=variant, solver=solver, steps=steps, t_end=t_end,
+                      thin=thin)
     with outputs:
         result.to_csv(outputs.path("timeseries.csv"))
         write_json(outputs.path("summary.json"), result.summary())
         write_figure(outputs.path("plot.png"), result.plot())
-    _print(_metrics_table(f"{loaded.title} ({result.variant})", {result.variant: result.metrics}),
+    label = f"{result.variant}, {result.solver}"
+    _print(_metrics_table(f"{loaded.title}", {label: result.metrics}),
            *_notes(result.notes), f"Wrote timeseries.csv, summary.json and plot.png to {out}")
 
 

@@ -81,35 +81,29 @@ def _stop(t, x, v, F, moving_from):
     return None, None, None, None
 
 
-def compute(t, x, v, F, R, mass, names) -> dict[str, float | None]:
+def compute(t, x, v, F, work, dissipated, mass, names) -> dict[str, float | None]:
     """All metrics of a run.
 
     Parameters
     ----------
-    t, x, v : ndarray, shape (N + 1,)
-        Time [s], position [m] and speed [m/s] at every step.
-    F : ndarray, shape (N,)
-        The traction each step applied [N] (its stages weighted as the integrator weights them).
-    R : ndarray, shape (N, n_terms)
-        Likewise, each term's resistance [N].
+    t, x, v : ndarray, shape (K,)
+        Time [s], position [m] and speed [m/s] at every record.
+    F : ndarray, shape (K - 1,)
+        The traction applied from each record to the next [N].
+    work : float
+        Work done by traction [J].
+    dissipated : ndarray, shape (n_terms,)
+        Energy taken by each term [J].
     mass : float
         ``M + m`` [kg].
     names : sequence of str
         The terms' labels, for ``energy_<name>``.
-
-    Notes
-    -----
-    Work and dissipated energy are each step's applied force times its displacement,
-    ``sum_k F_k (x_{k+1} - x_k)``: with the applied forces the integrator's own, the balance
-    ``W - sum D - m v^2 / 2`` closes but for the method's error.
     """
     moving = np.flatnonzero(v > V_MOVING)
     start = int(moving[0]) if len(moving) else None
     k_min = int(np.argmin(v))
     t_cut, t_stop, x_cut, x_stop = _stop(t, x, v, F, start if start is not None else len(t))
     dx = np.diff(x)
-    work = float(F @ dx)
-    dissipated = R.T @ dx
     kinetic = 0.5 * mass * float(v[-1]) ** 2
     out = {
         "t_start": _crossing(t, v, start, V_MOVING) if start is not None else None,
@@ -124,7 +118,7 @@ def compute(t, x, v, F, R, mass, names) -> dict[str, float | None]:
         "t_stop": t_stop,
         "stop_time": t_stop - t_cut if None not in (t_stop, t_cut) else None,
         "stop_distance": x_stop - x_cut if None not in (x_stop, x_cut) else None,
-        "work_traction": work,
+        "work_traction": float(work),
         "kinetic_final": kinetic,
         "energy_residual": float(work - dissipated.sum() - kinetic),
     }

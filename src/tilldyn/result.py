@@ -27,8 +27,10 @@ class Result:
     ----------
     scenario : Scenario
     variant : str
+    solver : str
+        ``rk4`` or ``events``.
     steps : int
-        Number of RK4 steps.
+        Number of RK4 steps (``events``: with the thinning, the record's spacing).
     t_end : float
         End time [s].
     t, x, v, a : ndarray
@@ -41,10 +43,18 @@ class Result:
         See ``tilldyn.metrics.METRICS``; from every step, whatever the thinning.
     notes : tuple of str
         What the user should know about how far to trust the metrics of this run.
+    modes : ndarray of int, optional
+        ``events``: each record's mode, 0 stuck, 1 forward, 2 backward, 3 sliding at v_min.
+    events : tuple of dict
+        ``events``: each switch, with its time, state, surface, modes before and after, and
+        the traction after it (for a sliding mode, its equivalent traction).
+    evaluations : int
+        Force evaluations the solver made.
     """
 
     scenario: "Scenario"
     variant: str
+    solver: str
     steps: int
     t_end: float
     t: np.ndarray
@@ -56,10 +66,13 @@ class Result:
     forces: dict[str, np.ndarray]
     metrics: dict[str, float | None] = field(repr=False)
     notes: tuple[str, ...] = ()
+    modes: np.ndarray | None = None
+    events: tuple[dict, ...] = ()
+    evaluations: int = 0
 
     @property
     def h(self) -> float:
-        """The RK4 step [s]."""
+        """The RK4 step [s] (``events``: the spacing of its grid before thinning)."""
         return self.t_end / self.steps
 
     def summary(self) -> dict:
@@ -68,14 +81,27 @@ class Result:
             "title": self.scenario.title,
             "source": self.scenario.source,
             "variant": self.variant,
-            "solver": "rk4",
+            "solver": self.solver,
             "steps": self.steps,
             "t_end": self.t_end,
             "h": self.h,
+            "evaluations": self.evaluations,
             "metrics": dict(self.metrics),
             "units": units_of(self.forces),
             "notes": list(self.notes),
+            "events": [dict(e) for e in self.events],
+            "sliding": self.sliding(),
         }
+
+    def sliding(self) -> list[dict]:
+        """The intervals spent stuck or sliding at v_min, with their equivalent traction [N]."""
+        out = []
+        for e, after in zip(self.events, (*self.events[1:], None)):
+            if e["after"] in ("stuck", "sliding at v_min"):
+                out.append({"mode": e["after"], "t_from": e["t"],
+                            "t_to": after["t"] if after else self.t_end,
+                            "traction": e["traction"]})
+        return out
 
     def columns(self) -> dict[str, np.ndarray]:
         """The columns of ``timeseries.csv``, in order."""

@@ -53,13 +53,27 @@ class Simulation(Section):
         Keep every `thin`-th step in the output trajectory; the step itself is unchanged.
     smooth_speed : float
         Speed scale ``v_s`` of the ``smooth`` variant [m/s].
+    solver : str
+        ``rk4`` (fixed step, the paper's) or ``events`` (adaptive, every switch located).
+    rtol, atol : float
+        The ``events`` solver's relative tolerance and absolute tolerance [m, m/s].
+    max_step : float, optional
+        The ``events`` solver's largest step [s], and the spacing at which it looks for the
+        end of a sliding mode; ``t_end / 200`` by default.
+    max_events : int
+        How many switches the ``events`` solver allows before it stops with a message.
     """
 
     variant: str = "modified"
+    solver: str = "rk4"
     steps: int = 140_000
     t_end: Quantity(units.TIME, gt=0.0) = 14.0
     thin: int = 1
     smooth_speed: Quantity(units.SPEED, gt=0.0) = 0.01
+    rtol: Quantity(units.NUMBER, ge=1e-14, le=1e-2) = 1e-10
+    atol: Quantity(units.NUMBER, ge=1e-16, le=1e-2) = 1e-12
+    max_step: Quantity(units.TIME, gt=0.0, optional=True) = None
+    max_events: int = 10_000
 
     @field_validator("variant")
     @classmethod
@@ -67,7 +81,16 @@ class Simulation(Section):
         get_variant(value)
         return value
 
-    @field_validator("steps", "thin", mode="before")
+    @field_validator("solver")
+    @classmethod
+    def _known_solver(cls, value):
+        from tilldyn.solvers import SOLVERS
+
+        if value not in SOLVERS:
+            raise ValueError(f"unknown solver {value!r}{hint(value, SOLVERS)}")
+        return value
+
+    @field_validator("steps", "thin", "max_events", mode="before")
     @classmethod
     def _positive_count(cls, value):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:

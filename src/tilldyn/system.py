@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,12 +25,15 @@ class System:
         ``(code, q, series_t, series_f)``, see ``core.rk4.integrate``.
     terms : tuple of ndarray
         ``(C, variant, v_s, first, c, p, kind)``, see ``core.forces``.
+    branch_times : tuple of float
+        Times at which the law changes branch [s].
     """
 
     mass: float
     names: tuple[str, ...]
     law: tuple
     terms: tuple
+    branch_times: tuple[float, ...] = ()
 
     @classmethod
     def build(cls, scenario, variant: str) -> "System":
@@ -59,6 +63,7 @@ class System:
             names=tuple(term.name for term in terms),
             law=(law, q, series_t, series_f),
             terms=(C, code, v_s, first, *dynamic),
+            branch_times=tuple(t for t in scenario.traction.branch_times() if math.isfinite(t)),
         )
 
     def chattering_speed(self, h: float) -> float:

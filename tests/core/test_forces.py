@@ -1,4 +1,4 @@
-"""The core's scalar force functions against the formulas of the paper and DESIGN.md."""
+"""The core's scalar force functions against the formulas of the paper and docs/physics.md."""
 
 import math
 
@@ -14,7 +14,7 @@ C = 1234.5
 @pytest.mark.parametrize("v", [-2.0, -1e-9, 0.0, 1e-9, 3.0])
 def test_static_part_of_each_variant(v):
     assert static_part(v, v, C, codes.CLASSIC, 0.01) == C
-    # H(0) = 0 (DESIGN.md reading 2)
+    # H(0) = 0 (docs/physics.md reading 2)
     assert static_part(v, v, C, codes.MODIFIED, 0.01) == (C if v > 0 else 0.0)
     assert static_part(v, v, C, codes.EXACT, 0.01) == (math.copysign(C, v) if v else 0.0)
     assert static_part(v, v, C, codes.SMOOTH, 0.01) == pytest.approx(C * math.tanh(v / 0.01),

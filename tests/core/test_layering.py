@@ -1,4 +1,4 @@
-"""The compiled core imports nothing from the layers above it (DESIGN.md, Architecture)."""
+"""The compiled core imports nothing from the layers above it (README, "What is inside")."""
 
 import ast
 from pathlib import Path

@@ -11,7 +11,7 @@ from tests.conftest import MINIMAL, minimal
 from tilldyn import loads, simulate
 
 TABLES = {
-    # model: (TOML table, the term as DESIGN.md writes it for m = 0, g = 9.81)
+    # model: (TOML table, the term as docs/physics.md writes it for m = 0, g = 9.81)
     "tyre_friction": ('[[resistance]]\nmodel = "tyre_friction"\nphi = 0.3',
                       dict(C=1000 * 9.81 * 0.3, dynamic=())),
     "goriachkin": ('[[resistance]]\nmodel = "goriachkin"\nmu = 0.5\nk = "40 kPa"\n'

@@ -33,6 +33,10 @@ class TractionLaw(Section):
         """The parameters in the order ``core.forces.law_force`` reads them (SI)."""
         raise NotImplementedError  # pragma: no cover - every law defines it
 
+    def branch_times(self) -> list[float]:
+        """Times at which the law changes branch [s], where an event solver must stop."""
+        return []
+
     def knots(self) -> tuple[np.ndarray, np.ndarray]:
         """Knot times [s] and forces [N] of a measured series; a placeholder for other laws."""
         return _NO_KNOTS, _NO_KNOTS
@@ -54,7 +58,7 @@ class Relay(TractionLaw):
     Attributes
     ----------
     alpha : float
-        Rate of the start ramp [1/s] (with ``R_s`` in N, DESIGN.md reading 4).
+        Rate of the start ramp [1/s] (with ``R_s`` in N, docs/physics.md reading 4).
     beta : float
         Relative amplitude of the cruise oscillation [-], in ``[0, 1]`` so traction stays >= 0.
     gamma : float
@@ -85,6 +89,9 @@ class Relay(TractionLaw):
     def parameters(self):
         return [self.alpha, self.beta, self.gamma, self.v_min, self.t_max, self.c, self.L, self.R_s]
 
+    def branch_times(self):
+        return [self.c * self.t_max]
+
 
 class Constant(TractionLaw):
     """A constant force, ``F_t = F`` until `until`, then 0.
@@ -104,6 +111,9 @@ class Constant(TractionLaw):
 
     def parameters(self):
         return [self.F, self.until]
+
+    def branch_times(self):
+        return [self.until]
 
 
 class Ramp(TractionLaw):
@@ -127,6 +137,9 @@ class Ramp(TractionLaw):
 
     def parameters(self):
         return [self.hold, self.ramp_time, self.until]
+
+    def branch_times(self):
+        return [self.ramp_time, self.until]
 
 
 class Series(TractionLaw):
@@ -165,6 +178,9 @@ class Series(TractionLaw):
 
     def parameters(self):
         return []
+
+    def branch_times(self):
+        return list(self._t)
 
     def knots(self):
         return self._t, self._F

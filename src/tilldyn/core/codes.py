@@ -3,7 +3,7 @@
 The names live in ``tilldyn.models`` and ``tilldyn.control``; only the numbers live here.
 """
 
-# How a term's static part acts (DESIGN.md, "Resistance = static part + dynamic part").
+# How a term's static part acts (docs/physics.md, "Variants").
 CLASSIC = 0  # C, always (paper eqs. 4, 6, 9)
 MODIFIED = 1  # C * H(v), H(0) = 0 (paper eqs. 5, 7, 10)
 SMOOTH = 2  # C * tanh(v / v_s)

@@ -19,7 +19,7 @@ from tilldyn.core import codes
 
 @njit(cache=True)
 def static_part(v, side, C, variant, v_s):
-    """The static part of a term at speed `v` [N] (DESIGN.md variants table).
+    """The static part of a term at speed `v` [N] (docs/physics.md, "Variants").
 
     ``classic``: C; ``modified``: C H(v) with H(0) = 0 (paper eqs. 5, 7, 10); ``exact``:
     C sign(v); ``smooth``: C tanh(v / v_s). `side` is the speed whose sign the switches read:

@@ -62,6 +62,14 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
     knot = 0
     x = 0.0
     v = 0.0
+    # Exact (Coulomb) static parts: stuck while what moves the aggregate stays within them.
+    C_exact = 0.0
+    C_classic = 0.0
+    for i in range(n):
+        if variant[i] == codes.EXACT:
+            C_exact += C[i]
+        elif variant[i] == codes.CLASSIC:
+            C_classic += C[i]
     for k in range(N + 1):
         t = k * h
         x_out[k] = x
@@ -78,7 +86,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
             else:
                 F = law_force(law, ts, ts, xs, vs, q0, q1, q2, q3, q4, q5, q6, q7)
             # Powers first, then the terms: a call to pow inside the term loop, even one never
-            # taken, made the compiler keep the running sum in memory (1.5x the whole step).
+            # taken, made the compiler keep the running sum in memory (a tenth of the step).
             for j in range(n_parts):
                 powers[j] = power_of_speed(vs, p[j], kind[j])
             R = 0.0
@@ -86,7 +94,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
                 force = static_part(vs, vs, C[i], variant[i], v_s[i])
                 for j in range(first[i], first[i + 1]):
                     force += c[j] * powers[j]
-                # Set at stage 0, added to after: a loop of its own to clear the row cost 20%.
+                # Set at stage 0, added to after: a loop of its own to clear the row cost 15%.
                 if s == 0:
                     R_out[k, i] = weight * force
                 else:
@@ -105,8 +113,20 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
         F_out[k] = F_applied
         if k == N:
             return N
+        v_old = v
         x += h * dx
         v += h * dv
+        if C_exact > 0.0 and (v_old * v <= 0.0 or abs(v) <= h * C_exact / mass):
+            # Once per step, the stick decision: a speed the exact parts can take away within
+            # a step, under a force they can hold (at most their sum), is rest. Without it
+            # the step's stages chatter around v = 0 and can cancel, leaving a creep.
+            tn = t + h
+            if law == codes.SERIES:
+                F_rest, knot = interpolate(tn, tn, knot, series_t, series_f)
+            else:
+                F_rest = law_force(law, tn, tn, x, 0.0, q0, q1, q2, q3, q4, q5, q6, q7)
+            if abs(F_rest - C_classic) <= C_exact:
+                v = 0.0
         if abs(v) < 1e-300:
             v = 0.0  # subnormal speeds (a smooth stop's tail) slow every operation a hundredfold
         if not (math.isfinite(x) and math.isfinite(v)):

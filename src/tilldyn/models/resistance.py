@@ -96,7 +96,7 @@ class Goriachkin(ResistanceModel):
     k : float
         Specific soil resistance [Pa].
     eps : float
-        Speed-squared coefficient [N s^2/m^4 = kg/m^3] (the paper's ``rho``, DESIGN.md reading 3).
+        Speed-squared coefficient [N s^2/m^4 = kg/m^3] (the paper's ``rho``, docs/physics.md reading 3).
     S : float
         Working cross-section of the implement [m^2].
     """

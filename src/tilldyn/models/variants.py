@@ -1,4 +1,4 @@
-"""How the static part of a resistance term acts: the variants of DESIGN.md, by name."""
+"""How the static part of a resistance term acts: the variants of docs/physics.md, by name."""
 
 from __future__ import annotations
 
@@ -39,6 +39,9 @@ VARIANTS: dict[str, Variant] = {
                 "static parts gated by H(v), H(0) = 0: the paper's eqs. (5), (7), (10)"),
         Variant("smooth", codes.SMOOTH, True,
                 "static parts scaled by tanh(v / v_s); dynamic parts oppose motion"),
+        Variant("exact", codes.EXACT, True,
+                "Coulomb: at rest the static parts hold up to their full value (stick), "
+                "moving they oppose motion; exact with solver = events"),
     )
 }
 

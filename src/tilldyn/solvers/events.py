@@ -1,0 +1,64 @@
+"""The exact solver: adaptive DOPRI5 on each smooth piece, every switch located, Filippov
+sliding where the two sides of a switching surface meet (``core.events``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from tilldyn.core import codes
+from tilldyn.core import events as core
+from tilldyn.errors import RunError
+from tilldyn.solvers.base import Run
+
+SURFACES = {core.SURFACE_V0: "v = 0", core.SURFACE_VMIN: "v = v_min", core.SURFACE_L: "x = L",
+            core.SURFACE_TIME: "time"}
+MODES = {core.STUCK: "stuck", core.FORWARD: "forward", core.BACKWARD: "backward",
+         core.SLIDING: "sliding at v_min"}
+
+
+def run(system, t_end: float, steps: int, thin: int, options) -> Run:
+    """Integrate `system` to `t_end`, recording every ``thin * t_end / steps`` and every switch."""
+    law, q, series_t, series_f = system.law
+    C, variant = system.terms[0], system.terms[1]
+    n_grid = max(steps // thin, 1) + 1
+    grid = np.linspace(0.0, t_end, n_grid)
+    branch = np.array(sorted(t for t in system.branch_times if 0.0 < t < t_end), dtype=float)
+    has_v0 = bool(np.any((variant == codes.MODIFIED) | (variant == codes.EXACT)))
+    max_events = options.max_events
+    size = n_grid + max_events + 1
+    n = len(system.names)
+    out_t, out_x, out_v, out_F = (np.empty(size) for _ in range(4))
+    out_R = np.empty((size, n))
+    out_mode = np.empty(size, dtype=np.int64)
+    log_t, log_x, log_v, log_F = (np.empty(max_events) for _ in range(4))
+    log_surface, log_from, log_to = (np.empty(max_events, dtype=np.int64) for _ in range(3))
+    energy = np.zeros(n + 1)
+    counts = np.zeros(4, dtype=np.int64)
+    max_step = options.max_step or t_end / 200
+    core.solve(t_end, system.mass, law, q, series_t, series_f, *system.terms, branch, has_v0,
+               options.rtol, options.atol, max_step, grid, out_t, out_x, out_v, out_F, out_R,
+               out_mode, log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy,
+               counts)
+    k, n_events, evaluations, stop = (int(c) for c in counts)
+    if stop == core.TOO_MANY_EVENTS:
+        raise RunError(f"more than {max_events} switches by t = {log_t[-1]:.6g} s; raise "
+                       "[simulation] max_events if the scenario really switches that often")
+    if stop == core.STEP_TOO_SMALL:
+        raise RunError("the adaptive step fell below the resolution of time; "
+                       "loosen rtol and atol, or check the scenario")
+    order = np.argsort(out_t[:k], kind="stable")
+    t, x, v = out_t[:k][order], out_x[:k][order], out_v[:k][order]
+    modes = out_mode[:k][order]
+    # Free motion is forward or backward by the sign of v; stuck and sliding are the solver's.
+    free = (modes == core.FORWARD) | (modes == core.BACKWARD)
+    modes = np.where(free, np.where(v < 0, core.BACKWARD, core.FORWARD), modes)
+    events = tuple(
+        {"t": float(log_t[e]), "x": float(log_x[e]), "v": float(log_v[e]),
+         "surface": SURFACES.get(int(log_surface[e]), "start"),
+         "before": MODES[int(log_from[e])], "after": MODES[int(log_to[e])],
+         "traction": float(log_F[e])}
+        for e in range(n_events)
+    )
+    return Run(t=t, x=x, v=v, F=out_F[:k][order], R=out_R[:k][order], work=float(energy[0]),
+               dissipated=energy[1:].copy(), evaluations=evaluations, modes=modes,
+               events=events)

@@ -1,0 +1,145 @@
+"""The events solver against the piecewise closed form of paper-vehicle, derived by hand."""
+
+import math
+
+import numpy as np
+import pytest
+
+from tilldyn import RunError, load, simulate
+
+# paper-vehicle: M = 3200 kg, m = 0, tyre friction C = M g phi = 10987.2 N = R_s, relay law
+# alpha = 2 1/s, beta = 0.05, gamma = 0.5 Hz, v_min = 0.99 m/s, c t_max = 8.5 s, L = 8 m.
+M, C, ALPHA, BETA, V_MIN, L = 3200.0, 3200 * 9.81 * 0.35, 2.0, 0.05, 0.99, 8.0
+R_S = 10987.2
+DECEL = C / M  # [m/s^2] with traction off
+K = BETA * R_S / (math.pi * M)  # the cruise humps: v = v_min + K (1 - cos(pi t))
+
+
+def closed_form():
+    """The exact variant's switching times [s] and positions [m], phase by phase."""
+    out = {}
+    # Stuck until alpha R_s t = C; then M v' = alpha R_s (t - t_b): v = alpha R_s (t-t_b)^2/2M.
+    t_b = C / (ALPHA * R_S)
+    out["breakaway"] = t_b
+    t_1 = t_b + math.sqrt(2 * M * V_MIN / (ALPHA * R_S))
+    x_1 = ALPHA * R_S * (t_1 - t_b) ** 3 / (6 * M)
+    out["reach v_min"] = (t_1, x_1)
+    # Above v_min the cruise traction (1 + beta sin(pi t)) R_s gives v' = beta R_s sin(pi t)/M:
+    # negative until t = 2, so it slides along v_min; then humps of period 2 s up to 8.5 s.
+    x_2 = x_1 + V_MIN * (2.0 - t_1)
+    out["leave v_min"] = (2.0, x_2)
+    x_8 = x_2 + 6 * V_MIN + K * 6.0
+    x_cut = x_8 + 0.5 * V_MIN + K * (0.5 - 1 / math.pi)
+    v_cut = V_MIN + K * (1 - math.cos(8.5 * math.pi))
+    out["cut-off"] = (8.5, x_cut, v_cut)
+    # Traction off: v' = -C/M down to v_min; slides at v_min (the ramp branch would push
+    # it up, the cut-off branch down) until x = L; then decelerates to rest, and sticks.
+    t_3 = 8.5 + (v_cut - V_MIN) / DECEL
+    x_3 = x_cut + (v_cut ** 2 - V_MIN ** 2) / (2 * DECEL)
+    out["back to v_min"] = (t_3, x_3)
+    t_4 = t_3 + (L - x_3) / V_MIN
+    out["x = L"] = (t_4, L)
+    t_5 = t_4 + V_MIN / DECEL
+    out["stop"] = (t_5, L + V_MIN ** 2 / (2 * DECEL))
+    return out
+
+
+@pytest.fixture(scope="module")
+def exact():
+    return simulate(load("paper-vehicle"), variant="exact", solver="events")
+
+
+def test_switching_times_and_final_position_match_the_closed_form(exact):
+    truth = closed_form()
+    events = [(e["t"], e["x"], e["surface"], e["before"], e["after"]) for e in exact.events]
+    found = {}
+    for t, x, surface, before, after in events:
+        if (before, after) == ("stuck", "forward"):
+            found["breakaway"] = t
+        elif (surface, after) == ("v = v_min", "sliding at v_min") and "reach v_min" not in found:
+            found["reach v_min"] = (t, x)
+        elif (before, after) == ("sliding at v_min", "forward") and surface == "v = v_min":
+            found["leave v_min"] = (t, x)
+        elif surface == "time":
+            found["cut-off"] = (t, x)
+        elif (surface, after) == ("v = v_min", "sliding at v_min"):
+            found["back to v_min"] = (t, x)
+        elif surface == "x = L":
+            found["x = L"] = (t, x)
+        elif after == "stuck":
+            found["stop"] = (t, x)
+    assert found["breakaway"] == pytest.approx(truth["breakaway"], abs=1e-8)
+    for key in ("reach v_min", "leave v_min", "back to v_min", "x = L", "stop"):
+        assert found[key][0] == pytest.approx(truth[key][0], abs=1e-8), key
+        assert found[key][1] == pytest.approx(truth[key][1], abs=1e-8), key
+    assert found["cut-off"][1] == pytest.approx(truth["cut-off"][1], abs=1e-8)
+    assert exact.metrics["x_final"] == pytest.approx(truth["stop"][1], abs=1e-8)
+    assert exact.metrics["v_final"] == 0.0
+
+
+def test_the_stuck_aggregate_never_moves_and_never_goes_back(exact):
+    stuck = exact.modes == 0
+    assert np.all(exact.v[stuck] == 0.0)
+    assert np.all(np.diff(exact.x[exact.t <= 0.5]) == 0.0)
+    assert exact.metrics["reverse_travel"] == 0.0 and exact.metrics["min_v"] == 0.0
+    after = exact.t > closed_form()["stop"][0]
+    assert np.all(exact.x[after] == exact.x[-1])
+
+
+def test_sliding_holds_v_min_with_the_traction_that_balances_friction(exact):
+    sliding = exact.modes == 3
+    assert sliding.any()
+    np.testing.assert_allclose(exact.v[sliding], V_MIN, rtol=0, atol=0)
+    np.testing.assert_allclose(exact.traction[sliding], C, rtol=1e-12)
+    (first, *_) = exact.sliding()
+    assert first["mode"] == "stuck" and first["t_to"] == pytest.approx(0.5, abs=1e-8)
+
+
+def test_energy_balance_closes_to_the_tolerance(exact):
+    m = exact.metrics
+    assert abs(m["energy_residual"]) < 1e-6 * m["work_traction"]
+
+
+def test_far_fewer_evaluations_than_fixed_step_rk4(exact):
+    assert exact.evaluations * 50 <= 4 * 140_000
+
+
+def test_modified_under_events_is_the_filippov_solution_of_the_papers_equations():
+    # Gated static terms slide on v = 0 exactly as Coulomb friction sticks: same trajectory.
+    modified = simulate(load("paper-vehicle"), variant="modified", solver="events")
+    truth = closed_form()
+    assert modified.metrics["x_final"] == pytest.approx(truth["stop"][1], abs=1e-8)
+    assert modified.metrics["reverse_travel"] == 0.0
+
+
+def test_fixed_step_rk4_converges_to_the_events_solution(exact):
+    # The relay's chattering along v_min makes the fixed-step error erratic from one N to the
+    # next; over a factor 64 in N its trend is first order or better.
+    steps = np.array([14_000, 56_000, 224_000, 896_000])
+    errors = [abs(simulate(load("paper-vehicle"), variant="exact", steps=int(n),
+                           thin=1000).metrics["x_final"] - exact.metrics["x_final"])
+              for n in steps]
+    order = np.polyfit(np.log(1.0 / steps), np.log(errors), 1)[0]  # error ~ h^order
+    assert order >= 1.0, (order, errors)
+    assert errors[-1] < 2e-5
+
+
+def test_a_scenario_that_switches_too_often_stops_with_a_clear_reason():
+    scenario = load("paper-vehicle")
+    few = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
+        update={"max_events": 3})})
+    with pytest.raises(RunError, match=r"more than 3 switches by t = .* raise \[simulation\] "
+                                       r"max_events"):
+        simulate(few, variant="exact", solver="events")
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(solver="event"), r"unknown solver 'event'; did you mean 'events'\?"),
+    (dict(solver="events", rtol=1.0), r"rtol: expected a tolerance from 1e-14 to 0.01"),
+    (dict(solver="events", atol=0.0), r"atol: expected a tolerance from 1e-16 to 0.01"),
+])
+def test_bad_solver_arguments(kwargs, message):
+    from tilldyn import InputError
+
+    with pytest.raises(InputError, match=message):
+        simulate(load("paper-vehicle"), **kwargs)
