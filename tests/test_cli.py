@@ -170,3 +170,18 @@ def test_run_with_the_events_solver_logs_switches(tmp_path):
 def test_unknown_solver_is_one_line(tmp_path):
     done = run_cli("run", "paper-vehicle", "--out", tmp_path / "o", "--solver", "event")
     _assert_one_line_error(done, r"'--solver': unknown solver 'event'; did you mean 'events'\?")
+
+
+def test_compare_runs_every_variant_side_by_side(tmp_path):
+    out = tmp_path / "cmp"
+    done = run_cli("compare", "paper-goriachkin", "--out", out)
+    assert done.returncode == 0, done.stderr
+    assert sorted(os.listdir(out)) == ["compare.png", "metrics.csv", "summary.json"]
+    with open(out / "metrics.csv") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == ["metric", "unit", "classic", "modified", "smooth", "exact"]
+    metrics = {row[0]: row[2:] for row in rows[1:]}
+    assert float(metrics["min_x"][0]) < -1.0 and float(metrics["min_x"][3]) == 0.0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["exact"]["solver"] == "events" and summary["exact"]["sliding"]
+    assert "exact" in done.stdout

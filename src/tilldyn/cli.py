@@ -178,6 +178,46 @@ def run(scenario, out, variant, solver, steps, t_end, thin, force):
            *_notes(result.notes), f"Wrote timeseries.csv, summary.json and plot.png to {out}")
 
 
+@cli.command()
+@click.argument("scenario")
+@_out
+@click.option("--solver", default="events", show_default=True, callback=_solver,
+              help="rk4 or events; events gives the mode timeline.")
+@_steps
+@click.option("--t-end", "t_end", type=_Time(), default=None,
+              help="End time, e.g. '20 s' (a bare number is seconds; default: the scenario's).")
+@_thin
+@_force
+def compare(scenario, out, solver, steps, t_end, thin, force):
+    """Run SCENARIO in every variant and compare them: the paper's central comparison.
+
+    Writes compare.png (space, speed, traction and resistance against time, and the mode
+    timeline), metrics.csv (one column per variant) and summary.json.
+    """
+    from tilldyn.io.output import Outputs, write_csv_rows, write_figure, write_json
+    from tilldyn.models import VARIANTS
+    from tilldyn.plot import plot_variants
+    from tilldyn.scenario import load
+    from tilldyn.simulate import simulate
+
+    loaded = load(scenario)
+    outputs = Outputs(out, ["compare.png", "metrics.csv", "summary.json"], force)
+    results = {name: simulate(loaded, variant=name, solver=solver, steps=steps, t_end=t_end,
+                              thin=thin) for name in VARIANTS}
+    first = next(iter(results.values()))
+    with outputs:
+        write_figure(outputs.path("compare.png"),
+                     plot_variants(results, f"{loaded.title} ({solver})"))
+        write_csv_rows(outputs.path("metrics.csv"), ["metric", "unit", *results],
+                       [[key, first.summary()["units"].get(key, ""),
+                         *(r.metrics[key] for r in results.values())]
+                        for key in first.metrics])
+        write_json(outputs.path("summary.json"), {v: r.summary() for v, r in results.items()})
+    notes = [f"{variant}: {note}" for variant, r in results.items() for note in r.notes]
+    _print(_metrics_table(f"{loaded.title} ({solver})", {v: r.metrics for v, r in results.items()}),
+           *_notes(notes), f"Wrote compare.png, metrics.csv and summary.json to {out}")
+
+
 @cli.command(name="presets")
 def list_presets():
     """List the built-in scenarios."""

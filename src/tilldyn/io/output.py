@@ -42,6 +42,19 @@ def write_csv(path: Path, columns: dict[str, np.ndarray]) -> None:
     _replace_atomically(path, lambda stream: stream.write(buffer.getvalue().encode()))
 
 
+def write_csv_rows(path: Path, header: list[str], rows: list[list]) -> None:
+    """Write rows of mixed cells as CSV; ``None`` as an empty cell."""
+    import csv
+
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    for row in rows:
+        writer.writerow(["" if cell is None else (f"{cell:.10g}" if isinstance(cell, float)
+                                                   else cell) for cell in row])
+    _replace_atomically(path, lambda stream: stream.write(buffer.getvalue().encode()))
+
+
 def write_json(path: Path, data) -> None:
     """Write `data` as indented JSON (``None`` as ``null``)."""
     text = json.dumps(data, indent=2, allow_nan=False) + "\n"

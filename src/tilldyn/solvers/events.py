@@ -49,9 +49,10 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     order = np.argsort(out_t[:k], kind="stable")
     t, x, v = out_t[:k][order], out_x[:k][order], out_v[:k][order]
     modes = out_mode[:k][order]
-    # Free motion is forward or backward by the sign of v; stuck and sliding are the solver's.
+    # Free motion is forward or backward by the sign of v, a smooth stop's last nanometres per
+    # second aside; stuck and sliding are the solver's.
     free = (modes == core.FORWARD) | (modes == core.BACKWARD)
-    modes = np.where(free, np.where(v < 0, core.BACKWARD, core.FORWARD), modes)
+    modes = np.where(free, np.where(v < -1e-9, core.BACKWARD, core.FORWARD), modes)
     events = tuple(
         {"t": float(log_t[e]), "x": float(log_x[e]), "v": float(log_v[e]),
          "surface": SURFACES.get(int(log_surface[e]), "start"),
