@@ -3,8 +3,14 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import settings
 
 from tilldyn import loads, presets
+
+# Property tests: a few examples in the suite; `pytest --hypothesis-profile thorough` for more.
+settings.register_profile("default", max_examples=20, deadline=None)
+settings.register_profile("thorough", max_examples=400, deadline=None)
+settings.load_profile("default")
 
 
 def edited(preset: str, *edits: tuple[str, str]) -> str:

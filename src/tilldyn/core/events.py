@@ -89,9 +89,10 @@ def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, v
              first, c, p, kind, R_lo, R_hi, R_eq):
     """Both sides of surface `on` (``SURFACE_V0`` or ``SURFACE_VMIN``) at a point on it.
 
-    Returns ``(a_lo, a_hi, F_eq)``: the accelerations below and above [m/s^2] and the
-    traction [N] of the convex combination ``lam * below + (1 - lam) * above`` that has
-    ``a = 0``; `R_eq` gets each term's force in that combination [N].
+    Returns ``(a_lo, a_hi, F_eq)``: the accelerations below and above [m/s^2] (zero within
+    the rounding of the forces) and the traction [N] of the convex combination
+    ``lam * below + (1 - lam) * above`` that has ``a = 0``; `R_eq` gets each term's force in
+    that combination [N].
     """
     if on == SURFACE_V0:
         F_lo, T_lo = forces(t, x, v, tb, -1.0, sm, sl, law, q, series_t, series_f, C, variant,
@@ -105,6 +106,13 @@ def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, v
                             v_s, first, c, p, kind, R_hi)
     a_lo = (F_lo - T_lo) / mass
     a_hi = (F_hi - T_hi) / mass
+    # A balance to the rounding of its forces is a balance: else an aggregate held by exactly
+    # its static limit would leave the surface and come back, step after shrinking step.
+    tiny = 1e-12 * (abs(F_lo) + abs(T_lo) + abs(F_hi) + abs(T_hi)) / mass
+    if abs(a_lo) <= tiny:
+        a_lo = 0.0
+    if abs(a_hi) <= tiny:
+        a_hi = 0.0
     lam = a_hi / (a_hi - a_lo) if a_hi != a_lo else 1.0
     lam = min(max(lam, 0.0), 1.0)
     for i in range(C.shape[0]):
@@ -132,7 +140,7 @@ def _surface(which, x, v, v_min, L):
 def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p, kind,
           t_branch, has_v0, rtol, atol, max_step, t_grid,
           out_t, out_x, out_v, out_F, out_R, out_mode,
-          log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy, counts):
+          log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy, counts, final):
     """Integrate from rest to `t_end`, locating every switch, sliding where the fields meet.
 
     Parameters
@@ -164,6 +172,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
     counts : ndarray of int64, shape (4,)
         Filled with the number of records, of events and of force evaluations, and the stop
         reason (``DONE``, ``TOO_MANY_EVENTS``, ``STEP_TOO_SMALL``).
+    final : ndarray, shape (3,)
+        Filled with the time [s], position [m] and speed [m/s] where the solver stopped.
     """
     n = C.shape[0]
     R = np.empty(n)
@@ -336,6 +346,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
         while True:
             h = min(h, max_step, piece_end - t)
             if h <= 4e-16 * max(1.0, t):
+                if piece_end - t <= 4e-16 * max(1.0, t):
+                    t = piece_end  # the piece is done, to the last bit
                 break
             x2 = x + h * _A21 * k1x
             v2 = v + h * _A21 * k1v
@@ -492,6 +504,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
             n_out = _record(n_out, t, x, v, Fg, R, mode, out_t, out_x, out_v, out_F, out_R,
                             out_mode)
     counts[0], counts[1], counts[2], counts[3] = n_out, n_events, n_rhs, stop
+    final[0], final[1], final[2] = t, x, v
 
 
 @njit(cache=True)

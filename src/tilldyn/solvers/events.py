@@ -22,7 +22,7 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     C, variant = system.terms[0], system.terms[1]
     n_grid = max(steps // thin, 1) + 1
     grid = np.linspace(0.0, t_end, n_grid)
-    branch = np.array(sorted(t for t in system.branch_times if 0.0 < t < t_end), dtype=float)
+    branch = np.unique([t for t in system.branch_times if 0.0 < t < t_end]).astype(float)
     has_v0 = bool(np.any((variant == codes.MODIFIED) | (variant == codes.EXACT)))
     max_events = options.max_events
     size = n_grid + max_events + 1
@@ -34,18 +34,21 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     log_surface, log_from, log_to = (np.empty(max_events, dtype=np.int64) for _ in range(3))
     energy = np.zeros(n + 1)
     counts = np.zeros(4, dtype=np.int64)
+    final = np.zeros(3)
     max_step = options.max_step or t_end / 200
     core.solve(t_end, system.mass, law, q, series_t, series_f, *system.terms, branch, has_v0,
                options.rtol, options.atol, max_step, grid, out_t, out_x, out_v, out_F, out_R,
                out_mode, log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy,
-               counts)
+               counts, final)
     k, n_events, evaluations, stop = (int(c) for c in counts)
+    t_at, x_at, v_at = final
     if stop == core.TOO_MANY_EVENTS:
-        raise RunError(f"more than {max_events} switches by t = {log_t[-1]:.6g} s; raise "
+        raise RunError(f"more than {max_events} switches by t = {t_at:.6g} s; raise "
                        "[simulation] max_events if the scenario really switches that often")
     if stop == core.STEP_TOO_SMALL:
-        raise RunError("the adaptive step fell below the resolution of time; "
-                       "loosen rtol and atol, or check the scenario")
+        raise RunError(f"the adaptive step vanished at t = {t_at:.6g} s (x = {x_at:.6g} m, "
+                       f"v = {v_at:.6g} m/s): the state grows without bound there, or rtol "
+                       "and atol are too tight for double precision")
     order = np.argsort(out_t[:k], kind="stable")
     t, x, v = out_t[:k][order], out_x[:k][order], out_v[:k][order]
     modes = out_mode[:k][order]
