@@ -115,7 +115,10 @@ _thin = click.option("--thin", type=click.IntRange(min=1), default=None,
 @_force
 @_steps
 @_thin
-def paper(out, force, steps, thin):
+@click.option("--solver", default=None, callback=_solver,
+              help="rk4 (the paper's method, default) or events (the exact solution of the "
+                   "paper's equations).")
+def paper(out, force, steps, thin, solver):
     """Reproduce the paper's Figs. 1-3: each preset in its classic and modified variant.
 
     Writes fig1.png, fig2.png, fig3.png, one CSV per case and variant, and summary.json.
@@ -124,7 +127,7 @@ def paper(out, force, steps, thin):
     from tilldyn.paper import FIGURES, csv_name, figures, output_names, run_paper
 
     outputs = Outputs(out, output_names(), force)
-    results = run_paper(steps=steps, thin=thin)
+    results = run_paper(steps=steps, thin=thin, solver=solver)
     with outputs:
         for fig, figure in figures(results).items():
             write_figure(outputs.path(f"{fig}.png"), figure)

@@ -29,8 +29,10 @@ def output_names() -> list[str]:
     return names + ["summary.json"]
 
 
-def run_paper(steps: int | None = None, thin: int | None = None) -> dict[str, dict]:
-    """Simulate every case of the paper in both variants.
+def run_paper(steps: int | None = None, thin: int | None = None,
+              solver: str | None = None) -> dict[str, dict]:
+    """Simulate every case of the paper in both variants (with the presets' solver, rk4,
+    unless `solver` says otherwise).
 
     Returns
     -------
@@ -40,8 +42,8 @@ def run_paper(steps: int | None = None, thin: int | None = None) -> dict[str, di
     results = {}
     for preset in FIGURES.values():
         scenario = load(preset)
-        results[preset] = {v: simulate(scenario, variant=v, steps=steps, thin=thin)
-                           for v in VARIANTS}
+        results[preset] = {v: simulate(scenario, variant=v, solver=solver, steps=steps,
+                                       thin=thin) for v in VARIANTS}
     return results
 
 

@@ -143,3 +143,37 @@ def test_bad_solver_arguments(kwargs, message):
 
     with pytest.raises(InputError, match=message):
         simulate(load("paper-vehicle"), **kwargs)
+
+
+def test_constant_traction_against_linear_resistance_to_the_tolerance():
+    # m v' = F - b v: v = (F/b)(1 - e^{-bt/m}), x = (F/b) t - (F m / b^2)(1 - e^{-bt/m}).
+    from tests.conftest import minimal
+
+    F, b, m = 2000.0, 800.0, 1000.0
+    scenario = minimal('[[resistance]]\nmodel = "polynomial"\ncoefficients = ["0 N", "800 N*s/m"]',
+                       'law = "constant"\nF = "2 kN"', steps=1000, t_end=10.0)
+    result = simulate(scenario, solver="events")
+    decay = 1 - np.exp(-b * result.t / m)
+    np.testing.assert_allclose(result.v, F / b * decay, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(result.x, F / b * result.t - F * m / b**2 * decay, rtol=0,
+                               atol=1e-9)
+
+
+def test_a_measured_series_drives_like_the_ramp_it_samples_without_logging_its_knots(tmp_path):
+    from tests.conftest import MINIMAL
+
+    friction = '[[resistance]]\nmodel = "tyre_friction"\nphi = 0.1'
+    times = np.linspace(0.0, 2.0, 201)
+    rows = "\n".join(f"{t:.17g},{1.5 * t:.17g}" for t in times)  # kN: the ramp to 3 kN at 2 s
+    (tmp_path / "F.csv").write_text(f"t [s],F_t [kN]\n{rows}\n10,3\n")
+    def run(traction):
+        text = MINIMAL.format(resistance=friction, traction=traction, variant="exact",
+                              steps=1000, t_end=10.0)
+        from tilldyn import loads
+
+        return simulate(loads(text, base=tmp_path), solver="events")
+    ramp = run('law = "ramp"\nhold = "3 kN"\nramp_time = "2 s"')
+    measured = run('law = "series"\nfile = "F.csv"')
+    np.testing.assert_allclose(measured.x, np.interp(measured.t, ramp.t, ramp.x), atol=1e-8)
+    assert [e["after"] for e in measured.events] == [e["after"] for e in ramp.events
+                                                     if e["surface"] != "time"]

@@ -230,7 +230,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
             else:
                 sm = side
                 mode = FORWARD
-            if n_events == max_events:
+            # A measured series' knots bound pieces but switch nothing: they are not logged.
+            quiet = law == codes.SERIES and arrived == SURFACE_TIME and mode == before
+            if n_events == max_events and not quiet:
                 stop = TOO_MANY_EVENTS
                 break
             if sliding:
@@ -240,10 +242,12 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
             else:
                 F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
                                     variant, v_s, first, c, p, kind, R)
-            n_events = _log(n_events, t, x, v, on if arrived == NONE else arrived, before, mode,
-                            F_after, log_t, log_x, log_v, log_surface, log_from, log_to, log_F)
-            n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
-                            out_R, out_mode)
+            if not quiet:
+                n_events = _log(n_events, t, x, v, on if arrived == NONE else arrived, before,
+                                mode, F_after, log_t, log_x, log_v, log_surface, log_from,
+                                log_to, log_F)
+                n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
+                                out_R, out_mode)
             on = NONE
             arrived = NONE
 
@@ -474,6 +478,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
             arrived = NONE
         elif t >= piece_end and branch < t_branch.shape[0]:
             branch += 1
+            if law == codes.SERIES:
+                continue  # a knot: a new piece, nothing to log
             # The law changes branch in free motion: log it and go on.
             if n_events == max_events:
                 stop = TOO_MANY_EVENTS
