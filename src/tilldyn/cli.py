@@ -105,7 +105,8 @@ _out = click.option("--out", "out", required=True, type=click.Path(path_type=Pat
 _force = click.option("--force", is_flag=True,
                       help="Replace tilldyn's output files if they exist in --out.")
 _steps = click.option("--steps", type=click.IntRange(min=1), default=None,
-                      help="Number N of RK4 steps over [0, t_end] (default: the scenario's).")
+                      help="rk4: the number N of steps over [0, t_end]; events: with --thin, "
+                           "the spacing of the record (default: the scenario's).")
 _thin = click.option("--thin", type=click.IntRange(min=1), default=None,
                      help="Keep every K-th step in the CSV and figures (default: the scenario's).")
 

@@ -94,14 +94,22 @@ class Result:
         }
 
     def sliding(self) -> list[dict]:
-        """The intervals spent stuck or sliding at v_min, with their equivalent traction [N]."""
-        out = []
+        """The intervals spent stuck or sliding at v_min, each with its mean equivalent
+        traction [N] over the record (a branch time inside an interval does not split it)."""
+        spans = []
         for e, after in zip(self.events, (*self.events[1:], None)):
-            if e["after"] in ("stuck", "sliding at v_min"):
-                out.append({"mode": e["after"], "t_from": e["t"],
-                            "t_to": after["t"] if after else self.t_end,
-                            "traction": e["traction"]})
-        return out
+            mode = e["after"]
+            if mode not in ("stuck", "sliding at v_min"):
+                continue
+            t_to = after["t"] if after else self.t_end
+            if spans and spans[-1]["mode"] == mode and spans[-1]["t_to"] == e["t"]:
+                spans[-1]["t_to"] = t_to
+            else:
+                spans.append({"mode": mode, "t_from": e["t"], "t_to": t_to})
+        for span in spans:
+            inside = (self.t >= span["t_from"]) & (self.t <= span["t_to"])
+            span["traction"] = float(np.mean(self.traction[inside])) if inside.any() else None
+        return spans
 
     def columns(self) -> dict[str, np.ndarray]:
         """The columns of ``timeseries.csv``, in order."""

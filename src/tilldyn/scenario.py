@@ -44,7 +44,7 @@ class Simulation(Section):
     Attributes
     ----------
     variant : str
-        How static resistance parts act: ``classic``, ``modified`` or ``smooth``.
+        How static resistance parts act: ``classic``, ``modified``, ``smooth`` or ``exact``.
     steps : int
         Number N of constant RK4 steps over ``[0, t_end]`` (the paper: 140000).
     t_end : float

@@ -78,8 +78,8 @@ def simulate(scenario: Scenario, *, variant: str | None = None, solver: str | No
     if isinstance(t_end, bool) or not isinstance(t_end, (int, float)) or not (
             math.isfinite(t_end) and t_end > 0):
         raise InputError(f"t_end: expected a finite time > 0 s, got {t_end!r}")
-    options = sim.model_copy(update={k: v for k, v in (("rtol", rtol), ("atol", atol))
-                                     if v is not None})
+    options = sim.model_copy(update={k: float(v) for k, v in (("rtol", rtol), ("atol", atol))
+                                     if v is not None and not isinstance(v, bool)})
     for name, low in (("rtol", 1e-14), ("atol", 1e-16)):
         value = getattr(options, name)
         if not (isinstance(value, float) and low <= value <= 1e-2):

@@ -128,7 +128,7 @@ def test_a_scenario_that_switches_too_often_stops_with_a_clear_reason():
     scenario = load("paper-vehicle")
     few = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
         update={"max_events": 3})})
-    with pytest.raises(RunError, match=r"more than 3 switches by t = .* raise \[simulation\] "
+    with pytest.raises(RunError, match=r"more than 3 switches before t = .* raise \[simulation\] "
                                        r"max_events"):
         simulate(few, variant="exact", solver="events")
 

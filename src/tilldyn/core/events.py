@@ -36,6 +36,7 @@ SURFACE_V0 = 0  # v = 0
 SURFACE_VMIN = 1  # v = v_min
 SURFACE_L = 2  # x = L
 SURFACE_TIME = 3  # a time at which the law changes branch
+START = 4  # the decision at rest, at t = 0
 NONE = -1
 
 # Why the solver stopped.
@@ -193,11 +194,11 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
 
     t, x, v = 0.0, 0.0, 0.0
     sv, sm, sl = 1.0, -1.0, -1.0  # at rest: above v = 0 (decided below), under v_min, behind L
-    mode = FORWARD
+    mode = STUCK if has_v0 else FORWARD  # at rest; without a switch at v = 0 it just moves
     sliding = False
     v_star = 0.0
     on = SURFACE_V0 if has_v0 else NONE  # the surface to decide on, if any
-    arrived = NONE
+    arrived = START if has_v0 else NONE
     h = min(max_step, 1e-3 * t_end)
 
     while True:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,3 +48,18 @@ class Run:
     modes: np.ndarray | None = None
     events: tuple = ()
     notes: tuple = ()
+
+
+def check_memory(rows: int, n_terms: int, field: str) -> None:
+    """Refuse a record of `rows` rows that would not fit in half the machine's memory."""
+    from tilldyn.errors import InputError
+
+    per_row = (n_terms + 4) * 8  # t, x, v, F and each term [bytes]
+    try:
+        have = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
+        return
+    if rows * per_row > have / 2:
+        raise InputError(f"{field}: {rows - 1} steps need {rows * per_row / 2**30:.4g} GiB for "
+                         f"the trajectory; this machine holds at most about "
+                         f"{int(have / 2 / per_row)} steps")

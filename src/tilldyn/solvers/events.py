@@ -8,10 +8,10 @@ import numpy as np
 from tilldyn.core import codes
 from tilldyn.core import events as core
 from tilldyn.errors import RunError
-from tilldyn.solvers.base import Run
+from tilldyn.solvers.base import Run, check_memory
 
 SURFACES = {core.SURFACE_V0: "v = 0", core.SURFACE_VMIN: "v = v_min", core.SURFACE_L: "x = L",
-            core.SURFACE_TIME: "time"}
+            core.SURFACE_TIME: "time", core.START: "start"}
 MODES = {core.STUCK: "stuck", core.FORWARD: "forward", core.BACKWARD: "backward",
          core.SLIDING: "sliding at v_min"}
 
@@ -27,6 +27,7 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     max_events = options.max_events
     size = n_grid + max_events + 1
     n = len(system.names)
+    check_memory(size, n, "steps")
     out_t, out_x, out_v, out_F = (np.empty(size) for _ in range(4))
     out_R = np.empty((size, n))
     out_mode = np.empty(size, dtype=np.int64)
@@ -43,7 +44,7 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     k, n_events, evaluations, stop = (int(c) for c in counts)
     t_at, x_at, v_at = final
     if stop == core.TOO_MANY_EVENTS:
-        raise RunError(f"more than {max_events} switches by t = {t_at:.6g} s; raise "
+        raise RunError(f"more than {max_events} switches before t = {t_at:.6g} s; raise "
                        "[simulation] max_events if the scenario really switches that often")
     if stop == core.STEP_TOO_SMALL:
         raise RunError(f"the adaptive step vanished at t = {t_at:.6g} s (x = {x_at:.6g} m, "
@@ -52,17 +53,24 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     order = np.argsort(out_t[:k], kind="stable")
     t, x, v = out_t[:k][order], out_x[:k][order], out_v[:k][order]
     modes = out_mode[:k][order]
-    # Free motion is forward or backward by the sign of v, a smooth stop's last nanometres per
-    # second aside; stuck and sliding are the solver's.
-    free = (modes == core.FORWARD) | (modes == core.BACKWARD)
-    modes = np.where(free, np.where(v < -1e-9, core.BACKWARD, core.FORWARD), modes)
+    modes = np.array([_signed(int(mode), speed) for mode, speed in zip(modes, v)],
+                     dtype=np.int64)
     events = tuple(
         {"t": float(log_t[e]), "x": float(log_x[e]), "v": float(log_v[e]),
-         "surface": SURFACES.get(int(log_surface[e]), "start"),
-         "before": MODES[int(log_from[e])], "after": MODES[int(log_to[e])],
+         "surface": SURFACES[int(log_surface[e])],
+         "before": MODES[_signed(int(log_from[e]), log_v[e])],
+         "after": MODES[_signed(int(log_to[e]), log_v[e])],
          "traction": float(log_F[e])}
         for e in range(n_events)
     )
     return Run(t=t, x=x, v=v, F=out_F[:k][order], R=out_R[:k][order], work=float(energy[0]),
                dissipated=energy[1:].copy(), evaluations=evaluations, modes=modes,
                events=events)
+
+
+def _signed(mode: int, v: float) -> int:
+    """Free motion is forward or backward by the sign of v (a smooth stop's last nanometres
+    per second aside); stuck and sliding are the solver's."""
+    if mode in (core.FORWARD, core.BACKWARD) and abs(v) > 1e-9:
+        return core.BACKWARD if v < 0 else core.FORWARD
+    return mode

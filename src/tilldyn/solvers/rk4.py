@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
 
@@ -11,7 +10,7 @@ from tilldyn.core import codes
 from tilldyn.core.rk4 import allocate, integrate
 from tilldyn.errors import InputError, RunError
 from tilldyn.metrics import V_MOVING
-from tilldyn.solvers.base import Run
+from tilldyn.solvers.base import Run, check_memory
 
 
 def run(system, t_end: float, steps: int, thin: int, options) -> Run:
@@ -19,7 +18,7 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     h = t_end / steps
     if not h > 0:
         raise InputError(f"t_end / steps = {t_end:g} s / {steps} is too small a step")
-    _check_memory(steps, len(system.names))
+    check_memory(steps + 1, len(system.names), "steps")
     x, v, F, R = allocate(steps, len(system.names))
     done = integrate(h, steps, system.mass, *system.law, *system.terms, x, v, F, R)
     if done < steps:
@@ -53,16 +52,3 @@ def _notes(system, h: float, steps: int, v_final: float) -> list[str]:
     if np.any(system.terms[1] == codes.EXACT):
         notes.append("rk4 decides sticking once per step; solver = \"events\" is exact")
     return notes
-
-
-def _check_memory(steps: int, n_terms: int) -> None:
-    """Refuse a run whose trajectory (every step is kept) would not fit in half the memory."""
-    need = (steps + 1) * (n_terms + 4) * 8  # x, v, F, R and the time axis [bytes]
-    try:
-        have = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
-        return
-    if need > have / 2:
-        most = int(have / 2 / ((n_terms + 4) * 8))
-        raise InputError(f"steps: {steps} steps need {need / 2**30:.4g} GiB for the trajectory; "
-                         f"this machine holds at most about {most} steps")
