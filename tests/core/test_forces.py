@@ -31,14 +31,16 @@ def test_the_side_picks_the_branch_of_a_switching_static_part():
 @pytest.mark.parametrize("p", [1.0, 2.0, 3.0, 0.5, 1.5])
 def test_power_of_speed(v, p):
     odd = math.copysign(abs(v) ** p, v)
-    assert power_of_speed(v, p, codes.ODD) == pytest.approx(odd, rel=1e-14)
+    assert power_of_speed(v, v, p, codes.ODD) == pytest.approx(odd, rel=1e-14)
     if p == int(p):
-        assert power_of_speed(v, p, codes.LITERAL) == pytest.approx(v**p, rel=1e-14)
+        assert power_of_speed(v, v, p, codes.LITERAL) == pytest.approx(v**p, rel=1e-14)
 
 
 def test_literal_square_stays_even_and_odd_square_opposes_motion():
-    assert power_of_speed(-2.0, 2.0, codes.LITERAL) == 4.0
-    assert power_of_speed(-2.0, 2.0, codes.ODD) == -4.0
+    assert power_of_speed(-2.0, -2.0, 2.0, codes.LITERAL) == 4.0
+    assert power_of_speed(-2.0, -2.0, 2.0, codes.ODD) == -4.0
+    # Held on the forward side, an odd square is the smooth +v^2 through v = 0.
+    assert power_of_speed(-0.1, 1.0, 2.0, codes.ODD) == pytest.approx(0.01)
 
 
 # The paper's relay law, eqs. (11)-(12), with its parameters.

@@ -79,7 +79,7 @@ def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
     for i in range(C.shape[0]):
         force = static_part(v, sv, C[i], variant[i], v_s[i])
         for j in range(first[i], first[i + 1]):
-            force += c[j] * power_of_speed(v, p[j], kind[j])
+            force += c[j] * power_of_speed(v, sv, p[j], kind[j])
         R[i] = force
         total += force
     return F, total

@@ -38,15 +38,20 @@ def static_part(v, side, C, variant, v_s):
 
 
 @njit(cache=True)
-def power_of_speed(v, p, kind):
-    """``v**p`` as a dynamic part uses it [(m/s)^p]; the common powers 1 and 2 without ``pow``."""
+def power_of_speed(v, side, p, kind):
+    """``v**p`` as a dynamic part uses it [(m/s)^p]; the common powers 1 and 2 without ``pow``.
+
+    An ``ODD`` part opposes motion: ``|v|^p`` with the sign of `side`, which is `v` itself for
+    a fixed step, and the side of ``v = 0`` a piece is held on when events are located (so
+    that ``v |v|`` stays the smooth ``+-v^2`` across a step that ends on v = 0).
+    """
     if p == 1.0:
         return v
     if p == 2.0:
-        return v * v if kind == codes.LITERAL else v * abs(v)
+        return v * v if kind == codes.LITERAL else math.copysign(v * v, side)
     if kind == codes.LITERAL:
         return v**p
-    return math.copysign(abs(v) ** p, v)
+    return math.copysign(abs(v) ** p, side)
 
 
 @njit(cache=True)

@@ -88,7 +88,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
             # Powers first, then the terms: a call to pow inside the term loop, even one never
             # taken, made the compiler keep the running sum in memory (a tenth of the step).
             for j in range(n_parts):
-                powers[j] = power_of_speed(vs, p[j], kind[j])
+                powers[j] = power_of_speed(vs, vs, p[j], kind[j])
             R = 0.0
             for i in range(n):
                 force = static_part(vs, vs, C[i], variant[i], v_s[i])
