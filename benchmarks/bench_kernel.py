@@ -101,13 +101,14 @@ def c_arguments(system: System) -> list[str]:
     ``v**2`` part on the second); only the numbers come from the system, at full precision.
     """
     law, q, _, _ = system.law
-    C, variant, _, first, c, p, kind = system.terms
+    C, variant, _, c1, c2, kind2, first, _, _, _ = system.terms
     shape_ok = (law == codes.RELAY and len(C) == 2 and list(variant) == [codes.MODIFIED] * 2
-                and list(first) == [0, 0, 1] and p[0] == 2.0 and kind[0] == codes.LITERAL)
+                and list(first) == [0, 0, 0] and list(c1) == [0.0, 0.0] and c2[0] == 0.0
+                and kind2[1] == codes.LITERAL)
     if not shape_ok:
         fail(f"{PRESET}/{VARIANT} is no longer the case baseline_rk4.c hard-codes: "
              f"law {law}, terms {system.terms}")
-    numbers = [T_END / STEPS, STEPS, system.mass, *q, C[0], C[1], c[0]]
+    numbers = [T_END / STEPS, STEPS, system.mass, *q, C[0], C[1], c2[1]]
     return [repr(float(n)) if not isinstance(n, int) else str(n) for n in numbers]
 
 

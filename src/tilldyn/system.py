@@ -24,7 +24,7 @@ class System:
     law : tuple
         ``(code, q, series_t, series_f)``, see ``core.rk4.integrate``.
     terms : tuple of ndarray
-        ``(C, variant, v_s, first, c, p, kind)``, see ``core.forces``.
+        ``(C, variant, v_s, c1, c2, kind2, first, c, p, kind)``, see ``core.forces``.
     branch_times : tuple of float
         Times at which the law changes branch [s].
     """
@@ -44,16 +44,27 @@ class System:
         code = np.zeros(n, dtype=np.int64)
         v_s = np.ones(n)
         first = np.zeros(n + 1, dtype=np.int64)
+        # Speed and its square, the common powers, get a coefficient each; other powers are
+        # flat parts first[i]:first[i + 1].
+        c1, c2 = np.zeros(n), np.zeros(n)
+        kind2 = np.zeros(n, dtype=np.int64)
         c, p, kind = [], [], []
         for i, term in enumerate(terms):
             chosen = get_variant(term.variant or variant)
             code[i] = chosen.code
             v_s[i] = term.smooth_speed or scenario.simulation.smooth_speed
+            kind2[i] = codes.ODD if chosen.odd else codes.LITERAL
             for coefficient, power in term.dynamic:
-                c.append(coefficient)
-                p.append(power)
-                # A non-integer power of a negative speed is not real: it opposes motion.
-                kind.append(codes.ODD if chosen.odd or power != int(power) else codes.LITERAL)
+                if power == 1.0:
+                    c1[i] += coefficient
+                elif power == 2.0:
+                    c2[i] += coefficient
+                else:
+                    c.append(coefficient)
+                    p.append(power)
+                    # A non-integer power of a negative speed is not real: it opposes motion.
+                    odd = chosen.odd or power != int(power)
+                    kind.append(codes.ODD if odd else codes.LITERAL)
             first[i + 1] = len(c)
         dynamic = (np.array(c + [0.0]), np.array(p + [1.0]), np.array(kind + [0], dtype=np.int64))
         law, q, series_t, series_f = scenario.traction.compile()
@@ -62,7 +73,7 @@ class System:
             mass=aggregate.M + aggregate.m,
             names=tuple(term.name for term in terms),
             law=(law, q, series_t, series_f),
-            terms=(C, code, v_s, first, *dynamic),
+            terms=(C, code, v_s, c1, c2, kind2, first, *dynamic),
             branch_times=tuple(t for t in scenario.traction.branch_times() if math.isfinite(t)),
         )
 

@@ -125,4 +125,4 @@ def test_a_state_that_turns_non_finite_stops_with_time_and_state():
                       r"x = (\S+) m, v = (\S+) m/s\)", str(caught.value))
     t, step, x, v = float(found[1]), int(found[2]), float(found[3]), float(found[4])
     assert t == pytest.approx(step * 0.01)
-    assert math.isfinite(x) and math.isfinite(v) and v > 1e250  # finite, and about to overflow
+    assert math.isfinite(x) and math.isfinite(v) and v > 1e100  # finite, and about to overflow

@@ -62,8 +62,8 @@ _GL_WEIGHT = (5 / 18, 8 / 18, 5 / 18)
 
 
 @njit(cache=True)
-def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s, first, c,
-           p, kind, R):
+def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2,
+           first, c, p, kind, R):
     """Traction and total resistance [N] on given sides of every surface; `R` gets each term.
 
     `sv`, `sm`, `sl` are +-1: the side of ``v = 0``, ``v = v_min`` and ``x = L`` (-1 below;
@@ -76,8 +76,10 @@ def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
         F = law_force(law, t, tb, q[6] + sl, q[3] + sm, q[0], q[1], q[2], q[3], q[4], q[5],
                       q[6], q[7])
     total = 0.0
+    square = v * v
     for i in range(C.shape[0]):
-        force = static_part(v, sv, C[i], variant[i], v_s[i])
+        force = static_part(v, sv, C[i], variant[i], v_s[i]) + c1[i] * v
+        force += c2[i] * (square if kind2[i] == codes.LITERAL else math.copysign(square, sv))
         for j in range(first[i], first[i + 1]):
             force += c[j] * power_of_speed(v, sv, p[j], kind[j])
         R[i] = force
@@ -87,7 +89,7 @@ def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
 
 @njit(cache=True)
 def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, variant, v_s,
-             first, c, p, kind, R_lo, R_hi, R_eq):
+             c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq):
     """Both sides of surface `on` (``SURFACE_V0`` or ``SURFACE_VMIN``) at a point on it.
 
     Returns ``(a_lo, a_hi, F_eq)``: the accelerations below and above [m/s^2] (zero within
@@ -97,14 +99,14 @@ def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, v
     """
     if on == SURFACE_V0:
         F_lo, T_lo = forces(t, x, v, tb, -1.0, sm, sl, law, q, series_t, series_f, C, variant,
-                            v_s, first, c, p, kind, R_lo)
+                            v_s, c1, c2, kind2, first, c, p, kind, R_lo)
         F_hi, T_hi = forces(t, x, v, tb, 1.0, sm, sl, law, q, series_t, series_f, C, variant,
-                            v_s, first, c, p, kind, R_hi)
+                            v_s, c1, c2, kind2, first, c, p, kind, R_hi)
     else:
         F_lo, T_lo = forces(t, x, v, tb, sv, -1.0, sl, law, q, series_t, series_f, C, variant,
-                            v_s, first, c, p, kind, R_lo)
+                            v_s, c1, c2, kind2, first, c, p, kind, R_lo)
         F_hi, T_hi = forces(t, x, v, tb, sv, 1.0, sl, law, q, series_t, series_f, C, variant,
-                            v_s, first, c, p, kind, R_hi)
+                            v_s, c1, c2, kind2, first, c, p, kind, R_hi)
     a_lo = (F_lo - T_lo) / mass
     a_hi = (F_hi - T_hi) / mass
     # A balance to the rounding of its forces is a balance: else an aggregate held by exactly
@@ -138,8 +140,8 @@ def _surface(which, x, v, v_min, L):
 
 
 @njit(cache=True)
-def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p, kind,
-          t_branch, has_v0, rtol, atol, max_step, t_grid,
+def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2, first, c,
+          p, kind, t_branch, has_v0, rtol, atol, max_step, t_grid,
           out_t, out_x, out_v, out_F, out_R, out_mode,
           log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy, counts, final):
     """Integrate from rest to `t_end`, locating every switch, sliding where the fields meet.
@@ -148,7 +150,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
     ----------
     t_end : float
         End time [s].
-    mass, law, q, series_t, series_f, C, variant, v_s, first, c, p, kind
+    mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2, first, c, p, kind
         As for ``rk4.integrate``.
     t_branch : ndarray
         Sorted times in ``(0, t_end)`` at which the law changes branch [s].
@@ -208,8 +210,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
         if on != NONE:
             # On a surface in v: cross it, leave it, or slide along it.
             a_lo, a_hi, F_eq = filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t,
-                                        series_f, C, variant, v_s, first, c, p, kind, R_lo,
-                                        R_hi, R_eq)
+                                        series_f, C, variant, v_s, c1, c2, kind2, first, c,
+                                        p, kind, R_lo, R_hi, R_eq)
             n_rhs += 2
             before = mode
             if a_lo > 0.0 and a_hi > 0.0:
@@ -242,7 +244,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                     R[i] = R_eq[i]
             else:
                 F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                                    variant, v_s, first, c, p, kind, R)
+                                    variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             if not quiet:
                 n_events = _log(n_events, t, x, v, on if arrived == NONE else arrived, before,
                                 mode, F_after, log_t, log_x, log_v, log_surface, log_from,
@@ -269,7 +271,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                 t_b = min(t_a + max_step, t_stop)
                 a_lo, a_hi, _ = filippov(on_s, t_b, x0 + v_star * (t_b - t0), v_star, tb, sv,
                                          sm, sl, mass, law, q, series_t, series_f, C, variant,
-                                         v_s, first, c, p, kind, R_lo, R_hi, R_eq)
+                                         v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
                 n_rhs += 2
                 if a_hi > 0.0 or a_lo < 0.0:
                     leave = 1.0 if a_hi > 0.0 else -1.0
@@ -280,8 +282,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                             break
                         a_lo, a_hi, _ = filippov(on_s, mid, x0 + v_star * (mid - t0), v_star,
                                                  tb, sv, sm, sl, mass, law, q, series_t,
-                                                 series_f, C, variant, v_s, first, c, p, kind,
-                                                 R_lo, R_hi, R_eq)
+                                                 series_f, C, variant, v_s, c1, c2, kind2,
+                                                 first, c, p, kind, R_lo, R_hi, R_eq)
                         n_rhs += 2
                         if (a_hi > 0.0) if leave > 0 else (a_lo < 0.0):
                             hi = mid
@@ -292,7 +294,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                 tm = 0.5 * (t_a + t_b)
                 _, _, F_eq = filippov(on_s, tm, x0 + v_star * (tm - t0), v_star, tb, sv, sm,
                                       sl, mass, law, q, series_t, series_f, C, variant, v_s,
-                                      first, c, p, kind, R_lo, R_hi, R_eq)
+                                      c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
                 n_rhs += 2
                 energy[0] += F_eq * v_star * (t_b - t_a)
                 for i in range(n):
@@ -302,8 +304,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                     if tg >= t_a:
                         xg = x0 + v_star * (tg - t0)
                         _, _, F_eq = filippov(on_s, tg, xg, v_star, tb, sv, sm, sl, mass, law,
-                                              q, series_t, series_f, C, variant, v_s, first, c,
-                                              p, kind, R_lo, R_hi, R_eq)
+                                              q, series_t, series_f, C, variant, v_s, c1,
+                                              c2, kind2, first, c, p, kind, R_lo, R_hi,
+                                              R_eq)
                         n_out = _record(n_out, tg, xg, v_star, F_eq, R_eq, mode, out_t,
                                         out_x, out_v, out_F, out_R, out_mode)
                     grid += 1
@@ -323,7 +326,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                     stop = TOO_MANY_EVENTS
                     break
                 F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                                    variant, v_s, first, c, p, kind, R)
+                                    variant, v_s, c1, c2, kind2, first, c, p, kind, R)
                 n_events = _log(n_events, t, x, v, on_s, mode, mode_new, F_after, log_t, log_x,
                                 log_v, log_surface, log_from, log_to, log_F)
                 mode = mode_new
@@ -344,7 +347,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
 
         # Free motion: DOPRI5 over the piece, every surface watched.
         F1, T1 = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
-                        first, c, p, kind, R)
+                        c1, c2, kind2, first, c, p, kind, R)
         n_rhs += 1
         k1x, k1v = v, (F1 - T1) / mass
         hit = NONE
@@ -357,32 +360,32 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
             x2 = x + h * _A21 * k1x
             v2 = v + h * _A21 * k1v
             F, T = forces(t + _C2 * h, x2, v2, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k2x, k2v = v2, (F - T) / mass
             x3 = x + h * (_A31 * k1x + _A32 * k2x)
             v3 = v + h * (_A31 * k1v + _A32 * k2v)
             F, T = forces(t + _C3 * h, x3, v3, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k3x, k3v = v3, (F - T) / mass
             x4 = x + h * (_A41 * k1x + _A42 * k2x + _A43 * k3x)
             v4 = v + h * (_A41 * k1v + _A42 * k2v + _A43 * k3v)
             F, T = forces(t + _C4 * h, x4, v4, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k4x, k4v = v4, (F - T) / mass
             x5 = x + h * (_A51 * k1x + _A52 * k2x + _A53 * k3x + _A54 * k4x)
             v5 = v + h * (_A51 * k1v + _A52 * k2v + _A53 * k3v + _A54 * k4v)
             F, T = forces(t + _C5 * h, x5, v5, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k5x, k5v = v5, (F - T) / mass
             x6 = x + h * (_A61 * k1x + _A62 * k2x + _A63 * k3x + _A64 * k4x + _A65 * k5x)
             v6 = v + h * (_A61 * k1v + _A62 * k2v + _A63 * k3v + _A64 * k4v + _A65 * k5v)
             F, T = forces(t + h, x6, v6, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k6x, k6v = v6, (F - T) / mass
             x7 = x + h * (_A71 * k1x + _A73 * k3x + _A74 * k4x + _A75 * k5x + _A76 * k6x)
             v7 = v + h * (_A71 * k1v + _A73 * k3v + _A74 * k4v + _A75 * k5v + _A76 * k6v)
             F, T = forces(t + h, x7, v7, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                          variant, v_s, first, c, p, kind, R)
+                          variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             k7x, k7v = v7, (F - T) / mass
             n_rhs += 6
             ex = h * (_E1 * k1x + _E3 * k3x + _E4 * k4x + _E5 * k5x + _E6 * k6x + _E7 * k7x)
@@ -428,7 +431,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                     xg = _dense(th, x, x7, r3x, r4x, r5x)
                     vg = _dense(th, v, v7, r3v, r4v, r5v)
                     Fg, _ = forces(tg, xg, vg, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                                   variant, v_s, first, c, p, kind, R)
+                                   variant, v_s, c1, c2, kind2, first, c, p, kind, R)
                     n_out = _record(n_out, tg, xg, vg, Fg, R, mode, out_t, out_x, out_v,
                                     out_F, out_R, out_mode)
                 grid += 1
@@ -438,7 +441,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                 xq = _dense(th, x, x7, r3x, r4x, r5x)
                 vq = _dense(th, v, v7, r3v, r4v, r5v)
                 Fq, _ = forces(t + th * h, xq, vq, tb, sv, sm, sl, law, q, series_t, series_f,
-                               C, variant, v_s, first, c, p, kind, R)
+                               C, variant, v_s, c1, c2, kind2, first, c, p, kind, R)
                 span = _GL_WEIGHT[k] * (t_new - t)
                 energy[0] += span * Fq * vq
                 for i in range(n):
@@ -469,7 +472,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                 stop = TOO_MANY_EVENTS
                 break
             F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
-                                variant, v_s, first, c, p, kind, R)
+                                variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             n_events = _log(n_events, t, x, v, SURFACE_L, mode, mode, F_after, log_t, log_x,
                             log_v, log_surface, log_from, log_to, log_F)
             n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
@@ -487,7 +490,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
                 break
             next_end = t_branch[branch] if branch < t_branch.shape[0] else t_end
             F_after, _ = forces(t, x, v, 0.5 * (t + next_end), sv, sm, sl, law, q, series_t,
-                                series_f, C, variant, v_s, first, c, p, kind, R)
+                                series_f, C, variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             n_events = _log(n_events, t, x, v, SURFACE_TIME, mode, mode, F_after, log_t, log_x,
                             log_v, log_surface, log_from, log_to, log_F)
             n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
@@ -502,12 +505,12 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p,
         if sliding:
             _, _, F_eq = filippov(SURFACE_V0 if v_star == 0.0 else SURFACE_VMIN, t, x, v, tb, sv,
                                   sm, sl, mass, law, q, series_t, series_f, C, variant, v_s,
-                                  first, c, p, kind, R_lo, R_hi, R_eq)
+                                  c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
             n_out = _record(n_out, t, x, v, F_eq, R_eq, mode, out_t, out_x, out_v, out_F,
                             out_R, out_mode)
         else:
             Fg, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
-                           first, c, p, kind, R)
+                           c1, c2, kind2, first, c, p, kind, R)
             n_out = _record(n_out, t, x, v, Fg, R, mode, out_t, out_x, out_v, out_F, out_R,
                             out_mode)
     counts[0], counts[1], counts[2], counts[3] = n_out, n_events, n_rhs, stop

@@ -6,8 +6,10 @@ more than the force itself, so the loops over terms live in the integrator (``rk
 Notes
 -----
 A term set is held as arrays: ``C[n]`` static magnitudes [N]; ``variant[n]`` variant codes;
-``v_s[n]`` smooth speed scales [m/s]; dynamic parts ``first[i]:first[i + 1]`` of flat arrays
-``c`` [N (s/m)^p], ``p`` [-] and ``kind`` (``codes.LITERAL`` or ``ODD``).
+``v_s[n]`` smooth speed scales [m/s]; ``c1[n]`` [N s/m] and ``c2[n]`` [N s^2/m^2] the
+coefficients of ``v`` and of ``v^2`` (``kind2[n]``: ``v^2`` as written or ``v |v|``); other
+powers as parts ``first[i]:first[i + 1]`` of flat arrays ``c`` [N (s/m)^p], ``p`` [-] and
+``kind`` (``codes.LITERAL`` or ``ODD``).
 """
 
 import math

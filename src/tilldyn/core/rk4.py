@@ -14,8 +14,8 @@ _WEIGHT = (1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0)
 
 
 @njit(cache=True, nogil=True)
-def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c, p, kind,
-              x_out, v_out, F_out, R_out):
+def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2, first,
+              c, p, kind, x_out, v_out, F_out, R_out):
     """Integrate N steps of size h from rest (paper eq. 2), recording every step.
 
     Parameters
@@ -32,7 +32,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
         The law's parameters [SI] (see ``forces.law_force``), padded with zeros.
     series_t, series_f : ndarray
         Knot times [s] and forces [N] of a ``SERIES`` law.
-    C, variant, v_s, first, c, p, kind : ndarray
+    C, variant, v_s, c1, c2, kind2, first, c, p, kind : ndarray
         The resistance terms (see ``forces``).
     x_out, v_out : ndarray, shape (N + 1,)
         Filled with position [m] and speed [m/s] at ``t_k = k h``.
@@ -89,9 +89,12 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, first, c,
             # taken, made the compiler keep the running sum in memory (a tenth of the step).
             for j in range(n_parts):
                 powers[j] = power_of_speed(vs, vs, p[j], kind[j])
+            square = vs * vs
             R = 0.0
             for i in range(n):
-                force = static_part(vs, vs, C[i], variant[i], v_s[i])
+                force = static_part(vs, vs, C[i], variant[i], v_s[i]) + c1[i] * vs
+                force += c2[i] * (square if kind2[i] == codes.LITERAL else
+                                  math.copysign(square, vs))
                 for j in range(first[i], first[i + 1]):
                     force += c[j] * powers[j]
                 # Set at stage 0, added to after: a loop of its own to clear the row cost 15%.
