@@ -27,6 +27,8 @@ class System:
         ``(C, variant, v_s, c1, c2, kind2, first, c, p, kind)``, see ``core.forces``.
     branch_times : tuple of float
         Times at which the law changes branch [s].
+    time_scale : float
+        The period of the law's fastest oscillation [s]; infinite if it has none.
     """
 
     mass: float
@@ -34,6 +36,7 @@ class System:
     law: tuple
     terms: tuple
     branch_times: tuple[float, ...] = ()
+    time_scale: float = math.inf
 
     @classmethod
     def build(cls, scenario, variant: str) -> "System":
@@ -75,6 +78,7 @@ class System:
             law=(law, q, series_t, series_f),
             terms=(C, code, v_s, c1, c2, kind2, first, *dynamic),
             branch_times=tuple(t for t in scenario.traction.branch_times() if math.isfinite(t)),
+            time_scale=scenario.traction.time_scale(),
         )
 
     def chattering_speed(self, h: float) -> float:

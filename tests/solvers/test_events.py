@@ -177,3 +177,16 @@ def test_a_measured_series_drives_like_the_ramp_it_samples_without_logging_its_k
     np.testing.assert_allclose(measured.x, np.interp(measured.t, ramp.t, ramp.x), atol=1e-8)
     assert [e["after"] for e in measured.events] == [e["after"] for e in ramp.events
                                                      if e["surface"] != "time"]
+
+
+def test_a_large_step_neither_misses_a_crossing_nor_the_end_of_a_sliding_mode():
+    # Steps of up to 2 s over a law that oscillates with a 2 s period, and an aggregate that
+    # crosses x = L and comes back within 0.6 s: the result must not change.
+    scenario = load("paper-vehicle")
+    coarse = scenario.model_copy(update={"simulation": scenario.simulation.model_copy(
+        update={"max_step": 2.0})})
+    for variant in ("classic", "exact"):
+        fine = simulate(scenario, variant=variant, solver="events")
+        big = simulate(coarse, variant=variant, solver="events", rtol=1e-8, atol=1e-10)
+        assert [e["surface"] for e in big.events] == [e["surface"] for e in fine.events]
+        assert big.metrics["x_final"] == pytest.approx(fine.metrics["x_final"], abs=1e-6)

@@ -37,6 +37,10 @@ class TractionLaw(Section):
         """Times at which the law changes branch [s], where an event solver must stop."""
         return []
 
+    def time_scale(self) -> float:
+        """The period of the law's fastest oscillation [s]; infinite if it has none."""
+        return math.inf
+
     def knots(self) -> tuple[np.ndarray, np.ndarray]:
         """Knot times [s] and forces [N] of a measured series; a placeholder for other laws."""
         return _NO_KNOTS, _NO_KNOTS
@@ -91,6 +95,9 @@ class Relay(TractionLaw):
 
     def branch_times(self):
         return [self.c * self.t_max]
+
+    def time_scale(self):
+        return 1.0 / self.gamma if self.gamma > 0 else math.inf
 
 
 class Constant(TractionLaw):

@@ -141,7 +141,7 @@ def _surface(which, x, v, v_min, L):
 
 @njit(cache=True)
 def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2, first, c,
-          p, kind, t_branch, has_v0, rtol, atol, max_step, t_grid,
+          p, kind, t_branch, has_v0, rtol, atol, max_step, scan, t_grid,
           out_t, out_x, out_v, out_F, out_R, out_mode,
           log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy, counts, final):
     """Integrate from rest to `t_end`, locating every switch, sliding where the fields meet.
@@ -159,7 +159,10 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     rtol, atol : float
         Tolerances of the local error of x [m] and v [m/s].
     max_step : float
-        Largest step [s]; also the spacing at which a sliding mode's end is looked for.
+        Largest step [s].
+    scan : float
+        The spacing [s] at which the end of a sliding mode is looked for: finer than the
+        fastest change of the law, or an exit between two looks goes unseen.
     t_grid : ndarray
         Sorted times in ``[0, t_end]`` at which to record the solution [s].
     out_t, out_x, out_v, out_F, out_mode : ndarray, shape (len(t_grid) + len(log_t),)
@@ -268,7 +271,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             t_a = t
             leave = 0.0
             while t_a < t_stop:
-                t_b = min(t_a + max_step, t_stop)
+                t_b = min(t_a + scan, t_stop)
                 a_lo, a_hi, _ = filippov(on_s, t_b, x0 + v_star * (t_b - t0), v_star, tb, sv,
                                          sm, sl, mass, law, q, series_t, series_f, C, variant,
                                          v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
@@ -399,17 +402,29 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             r4x, r4v = (x7 - x) - h * k7x - r3x, (v7 - v) - h * k7v - r3v
             r5x = h * (_D1 * k1x + _D3 * k3x + _D4 * k4x + _D5 * k5x + _D6 * k6x + _D7 * k7x)
             r5v = h * (_D1 * k1v + _D3 * k3v + _D4 * k4v + _D5 * k5v + _D6 * k6v + _D7 * k7v)
-            # The earliest surface crossed within the step, bisected on the dense output.
+            # The earliest surface crossed within the step, bisected on the dense output. Four
+            # samples inside the step catch a crossing that returns before its end; there a
+            # dip within the tolerance is a touch (the cruise humps on v_min), not a crossing.
             theta = 1.0
             hit = NONE
             for which in range(3):
                 if (which == SURFACE_V0 and not has_v0) or (which != SURFACE_V0 and not relay):
                     continue
                 side = sv if which == SURFACE_V0 else (sm if which == SURFACE_VMIN else sl)
-                g = _surface(which, x7, v7, v_min, L)
-                if not (g < 0.0 if side > 0 else g > 0.0):
-                    continue
-                lo, hi = 0.0, 1.0
+                band = atol + rtol * (abs(v_min) if which == SURFACE_VMIN else
+                                      (abs(L) if which == SURFACE_L else 0.0))
+                lo, hi = 0.0, 2.0
+                for k in range(1, 5):
+                    g = _surface(which, _dense(0.2 * k, x, x7, r3x, r4x, r5x),
+                                 _dense(0.2 * k, v, v7, r3v, r4v, r5v), v_min, L)
+                    if (g < -band) if side > 0 else (g > band):
+                        lo, hi = 0.2 * (k - 1), 0.2 * k
+                        break
+                if hi > 1.0:
+                    g = _surface(which, x7, v7, v_min, L)
+                    if not (g < 0.0 if side > 0 else g > 0.0):
+                        continue
+                    lo, hi = 0.0, 1.0
                 for _ in range(200):
                     mid = 0.5 * (lo + hi)
                     if mid <= lo or mid >= hi:

@@ -37,8 +37,11 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     counts = np.zeros(4, dtype=np.int64)
     final = np.zeros(3)
     max_step = options.max_step or t_end / 200
+    # A sliding mode ends where a smooth function of time changes sign: look for it at least
+    # 20 times per period of the law's fastest oscillation, whatever the step.
+    scan = min(max_step, t_end / 200, system.time_scale / 20)
     core.solve(t_end, system.mass, law, q, series_t, series_f, *system.terms, branch, has_v0,
-               options.rtol, options.atol, max_step, grid, out_t, out_x, out_v, out_F, out_R,
+               options.rtol, options.atol, max_step, scan, grid, out_t, out_x, out_v, out_F, out_R,
                out_mode, log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy,
                counts, final)
     k, n_events, evaluations, stop = (int(c) for c in counts)
