@@ -25,12 +25,17 @@ slides at ``v = v_min``, so ``x_final = L + integral_0^v_min (M + m) v / R(v) dv
 Wall time is that of ``tilldyn.simulate`` as a whole for tilldyn's solvers (building the
 system, integrating, the metrics), and that of the piecewise driver for scipy. Every
 configuration runs once untimed, then ``--repeats`` rounds run every configuration once
-each, in turn, so drift on the machine touches all of them alike; medians are reported.
+each, in an order shuffled each round, so drift on the machine touches all of them alike;
+medians are reported. Force evaluations are as each solver counts them: ``Result.evaluations``
+(4 N for rk4; for events its steps, its sliding and sticking checks and its quadrature of the
+work, not the forces it reports at the output grid) and solve_ivp's ``nfev``, the calls to
+the event functions aside.
 
 The goal checked at the end: ``events`` reaches 1e-8 m in ``x_final`` of every preset with
-at most 1/50 of the evaluations of 140000-step RK4 (560000), and runs faster than it. Exit
-status: 0 when the goal is met for every preset and variant, 1 when it is missed, 2 when
-the reference is not converged or a run fails.
+at most 1/50 of the evaluations of 140000-step RK4 (560000), and runs faster than it; the
+two runs are timed again for it, in interleaved pairs. Exit status: 0 when the goal is met
+for every preset and variant, 1 when it is missed, 2 when the reference is not converged or
+a run fails.
 
 Usage: ``python benchmarks/bench_work_precision.py [--repeats 5] [--quick] [--figure PATH]``
 """
@@ -40,6 +45,8 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import platform
+import random
 import statistics
 import sys
 import time
@@ -127,9 +134,10 @@ class UserModel:
         self.variant = variant
         self.mass = aggregate.M + aggregate.m  # [kg]
         self.alpha, self.beta, self.gamma = law.alpha, law.beta, law.gamma  # [1/s], [-], [Hz]
-        self.v_min, self.t_max, self.c, self.L, self.R_s = (law.v_min, law.t_max, law.c,
-                                                            law.L, law.R_s)
-        self.t_cut = law.c * law.t_max  # [s] cruise traction ends
+        self.v_min = law.v_min  # [m/s]
+        self.L = law.L  # [m]
+        self.R_s = law.R_s  # [N]
+        self.t_cut = law.c * law.t_max  # [s] cruise traction ends at c t_max
         terms = scenario.terms()
         self.static = sum(term.C for term in terms)  # [N]
         self.dynamic = [(c, p) for term in terms for c, p in term.dynamic]  # [N (s/m)^p], [-]
@@ -151,9 +159,10 @@ class UserModel:
     def resistance(self, v: float) -> float:
         """``R(v)`` [N] of forward motion, continued smoothly below ``v = 0``.
 
-        The last step before a stop evaluates stages past ``v = 0``; they must see the same
-        smooth field, or the step's error estimate is wrong (the ``v = 0`` event ends the
-        branch). A non-integer power is continued as an odd one, ``v^p`` not being real there.
+        The last step before a stop evaluates stages past ``v = 0``. They must see the same
+        smooth field continued, not the formula of backward motion: a kink inside a step
+        (``c v |v|`` for ``c v^2``) would cost the step its order. The ``v = 0`` event ends
+        the branch. A non-integer power is continued as an odd one, ``v^p`` not being real.
         """
         force = self.static
         for c, p in self.dynamic:
@@ -232,7 +241,6 @@ def solve_user(model: UserModel, method: str, rtol: float, atol: float) -> dict:
     rise_v_min = _event(counted(lambda t, y: y[1] - v_min), 1.0, "v_min")
     stop = _event(counted(lambda t, y: y[1]), -1.0, "stop")
     reach_L = _event(counted(lambda t, y: y[0] - L), 1.0, "L")
-    slide_L = _event(counted(lambda t, y: y[0] - L), 1.0, "L")
     cutoff = _event(counted(lambda t, y: t - t_cut), 1.0, "cutoff")
     R_v_min = m.resistance(v_min)
     leave = _event(counted(lambda t, y: m.cruise(t) - R_v_min), 1.0, "leave")
@@ -257,7 +265,7 @@ def solve_user(model: UserModel, method: str, rtol: float, atol: float) -> dict:
             sol = solve_ivp(lambda t, y: [0.0], (t, t_end), [x], events=events,
                             max_step=slow_step, **options)
         elif branch == "slide":
-            events = [slide_L] + ([leave, cutoff] if t < t_cut else [])
+            events = [reach_L] + ([leave, cutoff] if t < t_cut else [])
             sol = solve_ivp(lambda t, y: [v_min], (t, t_end), [x], events=events,
                             max_step=slow_step, **options)
         else:
@@ -377,11 +385,24 @@ def build_cases(quick: bool):
     return cases, references
 
 
+def timed(case: dict) -> float:
+    """Run `case` once; its wall time [s]. Stops if the result differs from its first run."""
+    start = time.perf_counter()
+    x_final, evaluations, _ = case["run"]()
+    elapsed = time.perf_counter() - start
+    if (x_final, evaluations) != (case["x_final"], case["evaluations"]):
+        fail(f"{case['preset']} {case['variant']} {case['solver']} {case['setting']:g} "
+             "is not deterministic")
+    return elapsed
+
+
 def measure(cases: list[dict], repeats: int) -> None:
-    """Run each case once untimed, then `repeats` rounds of each in turn; fill in the results.
+    """Run each case once untimed, then `repeats` timed rounds of all; fill in the results.
 
     Adds ``x_final``, ``evaluations``, ``extra``, ``times`` (one per round [s]) and
     ``wall`` (their median [s]) to each case. Every run of a case must give the same result.
+    Each round takes the cases in a new order (seeded): a run just after a large one (rk4 at
+    1.4e6 steps) was seen to take longer, and no configuration should always be that one.
     """
     for case in cases:
         try:
@@ -390,14 +411,12 @@ def measure(cases: list[dict], repeats: int) -> None:
             fail(f"{case['preset']} {case['variant']} {case['solver']} "
                  f"{case['setting']:g}: {error}")
         case["times"] = []
+    order = list(range(len(cases)))
+    shuffle = random.Random(2026)
     for _ in range(repeats):
-        for case in cases:
-            start = time.perf_counter()
-            x_final, evaluations, _ = case["run"]()
-            case["times"].append(time.perf_counter() - start)
-            if (x_final, evaluations) != (case["x_final"], case["evaluations"]):
-                fail(f"{case['preset']} {case['variant']} {case['solver']} "
-                     f"{case['setting']:g} is not deterministic")
+        shuffle.shuffle(order)
+        for k in order:
+            cases[k]["times"].append(timed(cases[k]))
     for case in cases:
         case["wall"] = statistics.median(case["times"])
 
@@ -413,7 +432,7 @@ def setting_text(case: dict) -> str:
 
 
 def print_references(references: dict) -> bool:
-    """Print the references and their checks; whether every one is converged."""
+    """Print the references and their checks; whether every one agrees with both."""
     print(f"reference: events at rtol={REFERENCE[0]:g}, atol={REFERENCE[1]:g}; check: events at "
           f"rtol={CHECK[0]:g}, atol={CHECK[1]:g}; stop: L + integral of (M + m) v / R(v) "
           "from 0 to v_min")
@@ -422,7 +441,7 @@ def print_references(references: dict) -> bool:
     ok = True
     for (preset, variant), ref in references.items():
         diff = abs(ref["x"] - ref["check"])
-        ok &= diff <= CONVERGED
+        ok &= diff <= CONVERGED and not abs(ref["x"] - ref["stop"]) > CONVERGED  # nan: no check
         print(f"{preset:<19}{variant:<10}{ref['x']:>20.15f}{ref['evaluations']:>13}"
               f"{diff:>19.2e}{abs(ref['x'] - ref['stop']):>18.2e}")
     print()
@@ -445,16 +464,23 @@ def print_table(cases: list[dict]) -> None:
     print()
 
 
-def goal_check(cases: list[dict]) -> bool:
-    """Print the goal table; whether every preset and variant meets it."""
+def goal_check(cases: list[dict], pairs: int) -> bool:
+    """Print the goal table; whether every preset and variant meets it.
+
+    The events tolerance is the cheapest that reaches ``GOAL_ERROR``, every tighter one in
+    the sweep reaching it too (a loose tolerance that happens to land close is no setting a
+    user can rely on). Its run and rk4 at ``GOAL_STEPS`` are then timed afresh in `pairs`
+    interleaved pairs, each pair in the other order from the last; medians are compared.
+    """
     limit = 4 * GOAL_STEPS // GOAL_RATIO
     print(f"goal: events reaches {GOAL_ERROR:g} m in x_final with at most {limit} evaluations "
           f"(1/{GOAL_RATIO} of the {4 * GOAL_STEPS} of rk4 at N={GOAL_STEPS}) and runs faster "
           "than that rk4 run")
-    print("events tolerance: the cheapest rtol that meets the error, all tighter ones meeting "
-          "it too")
-    print(f"{'preset':<19}{'variant':<10}{'rtol':<8}{'evaluations':>12}{'error [m]':>11}"
-          f"{'events [ms]':>13}{'rk4 [ms]':>10}{'rk4 error [m]':>15}{'speed-up':>10}  result")
+    print("events rtol: the cheapest meeting the error, every tighter one meeting it too; "
+          f"wall times: medians of {pairs} interleaved pairs (events, rk4)")
+    print(f"{'preset':<19}{'variant':<10}{'rtol':<8}{'evaluations':>12}{'rk4/events':>12}"
+          f"{'error [m]':>11}{'events [ms]':>13}{'rk4 [ms]':>10}{'rk4 error [m]':>15}"
+          f"{'speed-up':>10}  result")
     ok_all = True
     for preset in PRESETS:
         for variant in VARIANTS:
@@ -468,16 +494,22 @@ def goal_check(cases: list[dict]) -> bool:
                         if all(d["error"] <= GOAL_ERROR for d in mine[k:])]
             if not reliable:
                 ok_all = False
-                print(f"{preset:<19}{variant:<10}{'-':<8}{'':>12}{'':>11}{'':>13}"
-                      f"{rk4['wall'] * 1e3:>10.3f}{rk4['error']:>15.2e}{'':>10}  FAIL "
-                      "(no tolerance reaches the error)")
+                print(f"{preset:<19}{variant:<10}{'-':<8}{'':>58}{rk4['error']:>15.2e}"
+                      f"{'':>10}  FAIL (no tolerance reaches the error)")
                 continue
             best = min(reliable, key=lambda c: (c["evaluations"], -c["setting"]))
-            ok = best["evaluations"] <= limit and best["wall"] < rk4["wall"]
+            wall = {id(best): [], id(rk4): []}
+            for k in range(pairs):
+                for case in ((best, rk4) if k % 2 == 0 else (rk4, best)):
+                    wall[id(case)].append(timed(case))
+            t_events = statistics.median(wall[id(best)])
+            t_rk4 = statistics.median(wall[id(rk4)])
+            ok = best["evaluations"] <= limit and t_events < t_rk4
             ok_all &= ok
             print(f"{preset:<19}{variant:<10}{best['setting']:<8.0e}{best['evaluations']:>12}"
-                  f"{best['error']:>11.2e}{best['wall'] * 1e3:>13.3f}{rk4['wall'] * 1e3:>10.3f}"
-                  f"{rk4['error']:>15.2e}{rk4['wall'] / best['wall']:>10.1f}  "
+                  f"{rk4['evaluations'] / best['evaluations']:>12.0f}{best['error']:>11.2e}"
+                  f"{t_events * 1e3:>13.3f}{t_rk4 * 1e3:>10.3f}"
+                  f"{rk4['error']:>15.2e}{t_rk4 / t_events:>10.1f}  "
                   f"{'PASS' if ok else 'FAIL'}")
     print("goal met" if ok_all else "goal missed")
     return ok_all
@@ -503,7 +535,8 @@ def plot(cases: list[dict], path: Path) -> None:
                           == (preset, variant, solver)]
                 if not points:
                     continue
-                points.sort(key=lambda c: c["evaluations"])
+                # Along the setting: N up for rk4, the tolerance down for the others.
+                points.sort(key=lambda c: c["setting"] if solver == "rk4" else -c["setting"])
                 err = [max(c["error"], FLOOR) for c in points]
                 style = dict(color=color, marker=marker, markersize=5,
                              linestyle="-" if variant == "exact" else "--",
@@ -530,11 +563,28 @@ def plot(cases: list[dict], path: Path) -> None:
     fig.suptitle("Work-precision of the final position; reference: events at rtol 1e-13. "
                  f"Dotted: the goal, {GOAL_ERROR:g} m with at most {limit} evaluations "
                  f"(top), faster than rk4 at N={GOAL_STEPS} (bottom). Errors below "
-                 f"{FLOOR:g} m drawn at {FLOOR:g}.", fontsize=10)
-    fig.tight_layout(rect=(0, 0.07, 1, 0.96))
+                 f"{FLOOR:g} m drawn at {FLOOR:g}.\nAdaptive solvers: rtol 1e-3 to 1e-10 "
+                 "along each line, atol = rtol / 100; rk4: N = 1.4e3 to 1.4e6.", fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def machine() -> str:
+    """One line on what ran the benchmark: CPUs, their model, the versions that matter."""
+    import numba
+    import scipy
+
+    model = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as cpuinfo:
+            model = next(line.split(":", 1)[1].strip() for line in cpuinfo
+                         if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return (f"{os.cpu_count()} CPUs, {model}; Python {platform.python_version()}, numba "
+            f"{numba.__version__}, numpy {np.__version__}, scipy {scipy.__version__}")
 
 
 def main(argv=None) -> int:
@@ -553,12 +603,14 @@ def main(argv=None) -> int:
         parser.error("--repeats must be at least 1")
     figure = opts.figure or (None if opts.quick else DEFAULT_FIGURE)
 
+    print(machine())
     cpu = pin_to_one_cpu()
     start = time.perf_counter()
     cases, references = build_cases(opts.quick)
     converged = print_references(references)
     if not converged:
-        fail(f"the reference is not converged to {CONVERGED:g} m (|reference - check| above)")
+        fail(f"the reference is not converged to {CONVERGED:g} m (above: its differences from "
+             "the check and from the stop)")
     measure(cases, opts.repeats)
     for case in cases:
         case["error"] = abs(case["x_final"] - references[case["preset"], case["variant"]]["x"])
@@ -566,10 +618,10 @@ def main(argv=None) -> int:
           + (f", on CPU {cpu}" if cpu is not None else "")
           + "; rk4 keeps every N//1000-th step, events records 1000 intervals")
     print_table(cases)
-    ok = goal_check(cases)
+    ok = goal_check(cases, 3 * opts.repeats)
     if figure is not None:
         plot(cases, figure)
-        print(f"figure: {figure.relative_to(Path.cwd()) if figure.is_relative_to(Path.cwd()) else figure}")
+        print(f"figure written: {figure.name}")
     print(f"total {time.perf_counter() - start:.0f} s")
     return 0 if ok else 1
 
