@@ -25,6 +25,7 @@ test: install
 bench: install
 	$(BIN)/python benchmarks/bench_kernel.py
 	$(BIN)/python benchmarks/bench_paper.py
+	$(BIN)/python benchmarks/bench_work_precision.py --quick
 
 clean:
 	rm -rf $(VENV) $(OUT) build src/*.egg-info
