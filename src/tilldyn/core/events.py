@@ -249,11 +249,11 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                 F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
                                     variant, v_s, c1, c2, kind2, first, c, p, kind, R)
             if not quiet:
-                n_events = _log(n_events, t, x, v, on if arrived == NONE else arrived, before,
-                                mode, F_after, log_t, log_x, log_v, log_surface, log_from,
-                                log_to, log_F)
-                n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
-                                out_R, out_mode)
+                surface = on if arrived == NONE else arrived
+                n_events, n_out = _switch(n_events, n_out, t, x, v, surface, before, mode,
+                                          F_after, R, log_t, log_x, log_v, log_surface,
+                                          log_from, log_to, log_F, out_t, out_x, out_v, out_F,
+                                          out_R, out_mode)
             on = NONE
             arrived = NONE
 
@@ -330,11 +330,11 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                     break
                 F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
                                     variant, v_s, c1, c2, kind2, first, c, p, kind, R)
-                n_events = _log(n_events, t, x, v, on_s, mode, mode_new, F_after, log_t, log_x,
-                                log_v, log_surface, log_from, log_to, log_F)
+                n_events, n_out = _switch(n_events, n_out, t, x, v, on_s, mode, mode_new,
+                                          F_after, R, log_t, log_x, log_v, log_surface,
+                                          log_from, log_to, log_F, out_t, out_x, out_v, out_F,
+                                          out_R, out_mode)
                 mode = mode_new
-                n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
-                                out_R, out_mode)
                 continue
             if relay and sl < 0 and v_star > 0.0 and t_stop < piece_end and t >= t_stop:
                 x = L  # arrived at x = L while sliding: traction changes; decide again
@@ -488,10 +488,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                 break
             F_after, _ = forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C,
                                 variant, v_s, c1, c2, kind2, first, c, p, kind, R)
-            n_events = _log(n_events, t, x, v, SURFACE_L, mode, mode, F_after, log_t, log_x,
-                            log_v, log_surface, log_from, log_to, log_F)
-            n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
-                            out_R, out_mode)
+            n_events, n_out = _switch(n_events, n_out, t, x, v, SURFACE_L, mode, mode, F_after,
+                                      R, log_t, log_x, log_v, log_surface, log_from, log_to,
+                                      log_F, out_t, out_x, out_v, out_F, out_R, out_mode)
         elif hit != NONE:
             on = hit
             arrived = NONE
@@ -506,10 +505,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             next_end = t_branch[branch] if branch < t_branch.shape[0] else t_end
             F_after, _ = forces(t, x, v, 0.5 * (t + next_end), sv, sm, sl, law, q, series_t,
                                 series_f, C, variant, v_s, c1, c2, kind2, first, c, p, kind, R)
-            n_events = _log(n_events, t, x, v, SURFACE_TIME, mode, mode, F_after, log_t, log_x,
-                            log_v, log_surface, log_from, log_to, log_F)
-            n_out = _record(n_out, t, x, v, F_after, R, mode, out_t, out_x, out_v, out_F,
-                            out_R, out_mode)
+            n_events, n_out = _switch(n_events, n_out, t, x, v, SURFACE_TIME, mode, mode, F_after,
+                                      R, log_t, log_x, log_v, log_surface, log_from, log_to,
+                                      log_F, out_t, out_x, out_v, out_F, out_R, out_mode)
         elif t < piece_end:
             stop = STEP_TOO_SMALL
             break
@@ -545,10 +543,14 @@ def _record(n_out, t, x, v, F, R, mode, out_t, out_x, out_v, out_F, out_R, out_m
 
 
 @njit(cache=True)
-def _log(n_events, t, x, v, surface, before, after, F, log_t, log_x, log_v, log_surface,
-         log_from, log_to, log_F):
-    """Append one switch to the event log; the new event count."""
+def _switch(n_events, n_out, t, x, v, surface, before, after, F, R, log_t, log_x, log_v,
+            log_surface, log_from, log_to, log_F, out_t, out_x, out_v, out_F, out_R, out_mode):
+    """Log one switch, and add its point (with the forces after it) to the record.
+
+    Returns the new event and record counts.
+    """
     log_t[n_events], log_x[n_events], log_v[n_events] = t, x, v
     log_surface[n_events], log_from[n_events], log_to[n_events] = surface, before, after
     log_F[n_events] = F
-    return n_events + 1
+    n_out = _record(n_out, t, x, v, F, R, after, out_t, out_x, out_v, out_F, out_R, out_mode)
+    return n_events + 1, n_out
