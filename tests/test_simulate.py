@@ -86,3 +86,17 @@ def test_modified_creep_after_the_stop_is_noted():
 def test_end_time_with_its_unit():
     result = simulate(load("paper-vehicle"), steps=1200, t_end="0.2 min")
     assert result.t_end == pytest.approx(12.0)
+
+
+def test_rk4_exact_stuck_below_the_static_limit_never_moves(tmp_path):
+    # 900 N against 1000 N of Coulomb friction for 1000 s: not a millimetre, no work done.
+    from tests.conftest import minimal
+
+    scenario = minimal('[[resistance]]\nmodel = "polynomial"\n'
+                       'coefficients = ["1000 N", "100 N*s/m"]', 'law = "constant"\nF = "900 N"',
+                       variant="exact", steps=140_000, t_end=1000.0)
+    result = simulate(scenario, thin=100)
+    assert result.metrics["max_v"] == 0.0 and result.metrics["x_final"] == 0.0
+    assert result.metrics["work_traction"] == 0.0
+    np.testing.assert_array_equal(result.a, 0.0)
+    np.testing.assert_allclose(result.forces["polynomial"], 900.0, rtol=1e-15)

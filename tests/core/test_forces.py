@@ -13,18 +13,19 @@ C = 1234.5
 
 @pytest.mark.parametrize("v", [-2.0, -1e-9, 0.0, 1e-9, 3.0])
 def test_static_part_of_each_variant(v):
-    assert static_part(v, v, C, codes.CLASSIC, 0.01) == C
+    assert static_part(v, v, C, codes.CLASSIC, 0.01, 0.0) == C
     # H(0) = 0 (docs/physics.md reading 2)
-    assert static_part(v, v, C, codes.MODIFIED, 0.01) == (C if v > 0 else 0.0)
-    assert static_part(v, v, C, codes.EXACT, 0.01) == (math.copysign(C, v) if v else 0.0)
-    assert static_part(v, v, C, codes.SMOOTH, 0.01) == pytest.approx(C * math.tanh(v / 0.01),
-                                                                      rel=1e-15, abs=1e-300)
+    assert static_part(v, v, C, codes.MODIFIED, 0.01, 0.0) == (C if v > 0 else 0.0)
+    assert static_part(v, v, C, codes.EXACT, 0.01, 0.25) == (math.copysign(C, v) if v
+                                                             else 0.25 * C)
+    assert static_part(v, v, C, codes.SMOOTH, 0.01, 0.0) == pytest.approx(
+        C * math.tanh(v / 0.01), rel=1e-15, abs=1e-300)
 
 
 def test_the_side_picks_the_branch_of_a_switching_static_part():
-    assert static_part(0.0, 1.0, C, codes.MODIFIED, 0.01) == C
-    assert static_part(0.0, -1.0, C, codes.EXACT, 0.01) == -C
-    assert static_part(0.0, 1.0, C, codes.EXACT, 0.01) == C
+    assert static_part(0.0, 1.0, C, codes.MODIFIED, 0.01, 0.0) == C
+    assert static_part(0.0, -1.0, C, codes.EXACT, 0.01, 0.0) == -C
+    assert static_part(0.0, 1.0, C, codes.EXACT, 0.01, 0.0) == C
 
 
 @pytest.mark.parametrize("v", [-1.7, -0.3, 0.0, 0.4, 2.5])

@@ -112,16 +112,33 @@ def test_modified_under_events_is_the_filippov_solution_of_the_papers_equations(
     assert modified.metrics["reverse_travel"] == 0.0
 
 
-def test_fixed_step_rk4_converges_to_the_events_solution(exact):
-    # The relay's chattering along v_min makes the fixed-step error erratic from one N to the
-    # next; over a factor 64 in N its trend is first order or better.
-    steps = np.array([14_000, 56_000, 224_000, 896_000])
-    errors = [abs(simulate(load("paper-vehicle"), variant="exact", steps=int(n),
-                           thin=1000).metrics["x_final"] - exact.metrics["x_final"])
+def test_fixed_step_rk4_converges_to_the_events_solution_at_first_order():
+    # Exact stick-slip under a ramp of traction cut off at 7 s: rk4's once-per-step stick
+    # decision and the cut-off inside a step make it first order, which is what it measures.
+    from tests.conftest import minimal
+
+    scenario = minimal('[[resistance]]\nmodel = "tyre_friction"\nphi = 0.3\n[[resistance]]\n'
+                       'model = "polynomial"\nname = "draft"\n'
+                       'coefficients = ["500 N", "300 N*s/m", "20 N*s^2/m^2"]',
+                       'law = "ramp"\nhold = "6 kN"\nramp_time = "3 s"\nuntil = "7 s"',
+                       variant="exact", steps=1000, t_end=12.0)
+    exact = simulate(scenario, solver="events").metrics["x_final"]
+    steps = np.array([1200, 4800, 19200, 76800])
+    errors = [abs(simulate(scenario, steps=int(n), thin=100).metrics["x_final"] - exact)
               for n in steps]
     order = np.polyfit(np.log(1.0 / steps), np.log(errors), 1)[0]  # error ~ h^order
-    assert order >= 1.0, (order, errors)
-    assert errors[-1] < 2e-5
+    assert 0.95 < order < 1.05, (order, errors)
+    assert errors[-1] < 2e-4
+
+
+def test_fixed_step_rk4_approaches_the_events_solution_of_the_relay(exact):
+    # Along v_min the relay chatters under a fixed step: the error falls erratically, by
+    # about a decade over 64 times the steps (roughly h^0.6), not by a clean order.
+    errors = [abs(simulate(load("paper-vehicle"), variant="exact", steps=n,
+                           thin=1000).metrics["x_final"] - exact.metrics["x_final"])
+              for n in (14_000, 896_000)]
+    assert errors[1] < errors[0] / 10
+    assert errors[1] < 1e-4
 
 
 def test_a_scenario_that_switches_too_often_stops_with_a_clear_reason():

@@ -78,7 +78,7 @@ def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
     total = 0.0
     square = v * v
     for i in range(C.shape[0]):
-        force = static_part(v, sv, C[i], variant[i], v_s[i]) + c1[i] * v
+        force = static_part(v, sv, C[i], variant[i], v_s[i], 0.0) + c1[i] * v
         force += c2[i] * (square if kind2[i] == codes.LITERAL else math.copysign(square, sv))
         for j in range(first[i], first[i + 1]):
             force += c[j] * power_of_speed(v, sv, p[j], kind[j])

@@ -20,19 +20,20 @@ from tilldyn.core import codes
 
 
 @njit(cache=True)
-def static_part(v, side, C, variant, v_s):
+def static_part(v, side, C, variant, v_s, held):
     """The static part of a term at speed `v` [N] (docs/physics.md, "Variants").
 
     ``classic``: C; ``modified``: C H(v) with H(0) = 0 (paper eqs. 5, 7, 10); ``exact``:
-    C sign(v); ``smooth``: C tanh(v / v_s). `side` is the speed whose sign the switches read:
-    `v` itself for a fixed step, +-1 for a side of ``v = 0`` when events are located.
+    C sign(v), and ``held * C`` at rest, `held` in [-1, 1] the share of its limit that holds
+    the aggregate; ``smooth``: C tanh(v / v_s). `side` is the speed whose sign the switches
+    read: `v` itself for a fixed step, +-1 for a side of ``v = 0`` when events are located.
     """
     if variant == codes.CLASSIC:
         return C
     if variant == codes.MODIFIED:
         return C if side > 0.0 else 0.0
     if variant == codes.EXACT:
-        return C if side > 0.0 else (-C if side < 0.0 else 0.0)
+        return C if side > 0.0 else (-C if side < 0.0 else held * C)
     u = v / v_s
     # tanh(u) = u to double precision here; it also spares tanh the subnormal speeds of a
     # smooth stop, which it takes a hundred times longer over.

@@ -89,10 +89,18 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, k
             # taken, made the compiler keep the running sum in memory (a tenth of the step).
             for j in range(n_parts):
                 powers[j] = power_of_speed(vs, vs, p[j], kind[j])
+            # At rest the exact parts hold what traction and the classic parts leave, up to
+            # their sum (Coulomb); this share of each, in [-1, 1], is what they apply.
+            held = 0.0
+            holding = False
+            if C_exact > 0.0 and vs == 0.0:
+                held = (F - C_classic) / C_exact
+                holding = abs(held) <= 1.0  # then a = 0 exactly, not to the rounding of held
+                held = min(max(held, -1.0), 1.0)
             square = vs * vs
             R = 0.0
             for i in range(n):
-                force = static_part(vs, vs, C[i], variant[i], v_s[i]) + c1[i] * vs
+                force = static_part(vs, vs, C[i], variant[i], v_s[i], held) + c1[i] * vs
                 force += c2[i] * (square if kind2[i] == codes.LITERAL else
                                   math.copysign(square, vs))
                 for j in range(first[i], first[i + 1]):
@@ -106,7 +114,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, k
             F_applied += weight * F
             if k == N:
                 break
-            a = (F - R) / mass
+            a = 0.0 if holding else (F - R) / mass
             dx += weight * vs
             dv += weight * a
             if s < 3:
@@ -130,6 +138,7 @@ def integrate(h, N, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, k
                 F_rest = law_force(law, tn, tn, x, 0.0, q0, q1, q2, q3, q4, q5, q6, q7)
             if abs(F_rest - C_classic) <= C_exact:
                 v = 0.0
+
         if abs(v) < 1e-300:
             v = 0.0  # subnormal speeds (a smooth stop's tail) slow every operation a hundredfold
         if not (math.isfinite(x) and math.isfinite(v)):
