@@ -43,6 +43,7 @@ NONE = -1
 DONE = 0
 TOO_MANY_EVENTS = 1
 STEP_TOO_SMALL = 2
+TOO_MANY_EVALUATIONS = 3
 
 # Dormand-Prince 5(4): stages, error weights, dense output (Hairer et al. II.5, II.6).
 _C2, _C3, _C4, _C5 = 1 / 5, 3 / 10, 4 / 5, 8 / 9
@@ -141,7 +142,7 @@ def _surface(which, x, v, v_min, L):
 
 @njit(cache=True)
 def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2, first, c,
-          p, kind, t_branch, has_v0, rtol, atol, max_step, scan, t_grid,
+          p, kind, t_branch, has_v0, rtol, atol, max_step, scan, max_evaluations, t_grid,
           out_t, out_x, out_v, out_F, out_R, out_mode,
           log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy, counts, final):
     """Integrate from rest to `t_end`, locating every switch, sliding where the fields meet.
@@ -163,6 +164,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     scan : float
         The spacing [s] at which the end of a sliding mode is looked for: finer than the
         fastest change of the law, or an exit between two looks goes unseen.
+    max_evaluations : int
+        How many force evaluations to allow before stopping: a stiff piece (a tiny smooth
+        speed scale or mass) holds the explicit step small, and would take hours.
     t_grid : ndarray
         Sorted times in ``[0, t_end]`` at which to record the solution [s].
     out_t, out_x, out_v, out_F, out_mode : ndarray, shape (len(t_grid) + len(log_t),)
@@ -177,7 +181,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
         Filled with the work of traction and the energy taken by each term [J].
     counts : ndarray of int64, shape (4,)
         Filled with the number of records, of events and of force evaluations, and the stop
-        reason (``DONE``, ``TOO_MANY_EVENTS``, ``STEP_TOO_SMALL``).
+        reason (``DONE``, ``TOO_MANY_EVENTS``, ``STEP_TOO_SMALL``, ``TOO_MANY_EVALUATIONS``).
     final : ndarray, shape (3,)
         Filled with the time [s], position [m] and speed [m/s] where the solver stopped.
     """
@@ -207,6 +211,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     h = min(max_step, 1e-3 * t_end)
 
     while True:
+        if n_rhs > max_evaluations:
+            stop = TOO_MANY_EVALUATIONS
+            break
         piece_end = t_branch[branch] if branch < t_branch.shape[0] else t_end
         tb = 0.5 * (t + piece_end)
 
@@ -270,7 +277,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             t0, x0 = t, x
             t_a = t
             leave = 0.0
-            while t_a < t_stop:
+            while t_a < t_stop and n_rhs <= max_evaluations:
                 t_b = min(t_a + scan, t_stop)
                 a_lo, a_hi, _ = filippov(on_s, t_b, x0 + v_star * (t_b - t0), v_star, tb, sv,
                                          sm, sl, mass, law, q, series_t, series_f, C, variant,
@@ -354,7 +361,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
         n_rhs += 1
         k1x, k1v = v, (F1 - T1) / mass
         hit = NONE
-        while True:
+        while n_rhs <= max_evaluations:
             h = min(h, max_step, piece_end - t)
             if h <= 4e-16 * max(1.0, t):
                 if piece_end - t <= 4e-16 * max(1.0, t):
@@ -508,7 +515,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             n_events, n_out = _switch(n_events, n_out, t, x, v, SURFACE_TIME, mode, mode, F_after,
                                       R, log_t, log_x, log_v, log_surface, log_from, log_to,
                                       log_F, out_t, out_x, out_v, out_F, out_R, out_mode)
-        elif t < piece_end:
+        elif t < piece_end and n_rhs <= max_evaluations:
             stop = STEP_TOO_SMALL
             break
 

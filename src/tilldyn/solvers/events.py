@@ -12,6 +12,9 @@ from tilldyn.solvers.base import Run, check_memory
 
 SURFACES = {core.SURFACE_V0: "v = 0", core.SURFACE_VMIN: "v = v_min", core.SURFACE_L: "x = L",
             core.SURFACE_TIME: "time", core.START: "start"}
+MAX_EVALUATIONS = 10_000_000
+"""Force evaluations allowed to one run (a few seconds): past them a stiff scenario stops."""
+
 MODES = {core.STUCK: "stuck", core.FORWARD: "forward", core.BACKWARD: "backward",
          core.SLIDING: "sliding at v_min"}
 
@@ -41,14 +44,20 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     # 20 times per period of the law's fastest oscillation, whatever the step.
     scan = min(max_step, t_end / 200, system.time_scale / 20)
     core.solve(t_end, system.mass, law, q, series_t, series_f, *system.terms, branch, has_v0,
-               options.rtol, options.atol, max_step, scan, grid, out_t, out_x, out_v, out_F, out_R,
+               options.rtol, options.atol, max_step, scan, MAX_EVALUATIONS, grid, out_t, out_x, out_v, out_F, out_R,
                out_mode, log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy,
                counts, final)
     k, n_events, evaluations, stop = (int(c) for c in counts)
     t_at, x_at, v_at = final
     if stop == core.TOO_MANY_EVENTS:
-        raise RunError(f"more than {max_events} switches before t = {t_at:.6g} s; raise "
-                       "[simulation] max_events if the scenario really switches that often")
+        raise RunError(f"more than {max_events} switches before t = {t_at:.6g} s (x = "
+                       f"{x_at:.6g} m, v = {v_at:.6g} m/s); if they crowd there, the motion "
+                       "slides on two surfaces at once, which this solver does not follow; "
+                       "else raise [simulation] max_events")
+    if stop == core.TOO_MANY_EVALUATIONS:
+        raise RunError(f"more than {MAX_EVALUATIONS} force evaluations by t = {t_at:.6g} s: the "
+                       "step is held small there, a stiff scenario (a smooth speed scale or a "
+                       "mass this small, or a tiny max_step); try the exact variant, or rk4")
     if stop == core.STEP_TOO_SMALL:
         raise RunError(f"the adaptive step vanished at t = {t_at:.6g} s (x = {x_at:.6g} m, "
                        f"v = {v_at:.6g} m/s): the state grows without bound there, or rtol "
