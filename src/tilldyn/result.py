@@ -107,7 +107,8 @@ class Result:
             else:
                 spans.append({"mode": mode, "t_from": e["t"], "t_to": t_to})
         for span in spans:
-            inside = (self.t >= span["t_from"]) & (self.t <= span["t_to"])
+            # The record at t_to holds the forces after the switch that ends the span.
+            inside = (self.t >= span["t_from"]) & (self.t < span["t_to"])
             span["traction"] = float(np.mean(self.traction[inside])) if inside.any() else None
         return spans
 
