@@ -17,7 +17,8 @@ from tilldyn.units import toml_repr
 from tilldyn.control import LAWS, TractionLaw
 from tilldyn.errors import InputError, hint, one_of
 from tilldyn.fields import Quantity, Section
-from tilldyn.models import MODELS, ResistanceModel, Term, get_variant
+from tilldyn.models import MODELS, ResistanceModel, Term
+from tilldyn.models.variants import known_variant
 
 
 class Aggregate(Section):
@@ -75,11 +76,7 @@ class Simulation(Section):
     max_step: Quantity(units.TIME, gt=0.0, optional=True) = None
     max_events: int = 10_000
 
-    @field_validator("variant")
-    @classmethod
-    def _known_variant(cls, value):
-        get_variant(value)
-        return value
+    _known_variant = field_validator("variant")(known_variant)
 
     @field_validator("solver")
     @classmethod

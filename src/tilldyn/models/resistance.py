@@ -14,7 +14,7 @@ from pydantic import field_validator, model_validator
 from tilldyn import units
 from tilldyn.fields import Quantity, Section, check_bounds
 from tilldyn.models.terms import Term
-from tilldyn.models.variants import get_variant
+from tilldyn.models.variants import known_variant
 
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_]*")
@@ -42,12 +42,7 @@ class ResistanceModel(Section):
     variant: str | None = None
     smooth_speed: Quantity(units.SPEED, gt=0.0, optional=True) = None
 
-    @field_validator("variant")
-    @classmethod
-    def _known_variant(cls, value):
-        if value is not None:
-            get_variant(value)
-        return value
+    _known_variant = field_validator("variant")(known_variant)
 
     @field_validator("name")
     @classmethod

@@ -54,3 +54,10 @@ def get_variant(name: str) -> Variant:
         raise ValueError(
             f"unknown variant {name!r}{hint(name, VARIANTS)}"
         ) from None
+
+
+def known_variant(value: str | None) -> str | None:
+    """A field validator: `value` unchanged if it names a variant (or is None), else an error."""
+    if value is not None:
+        get_variant(value)
+    return value
