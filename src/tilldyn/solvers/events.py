@@ -12,11 +12,10 @@ from tilldyn.solvers.base import Run, check_memory
 
 SURFACES = {core.SURFACE_V0: "v = 0", core.SURFACE_VMIN: "v = v_min", core.SURFACE_L: "x = L",
             core.SURFACE_TIME: "time", core.START: "start"}
-MAX_EVALUATIONS = 10_000_000
-"""Force evaluations allowed to one run (a few seconds): past them a stiff scenario stops."""
-
 MODES = {core.STUCK: "stuck", core.FORWARD: "forward", core.BACKWARD: "backward",
          core.SLIDING: "sliding at v_min"}
+MAX_EVALUATIONS = 10_000_000
+"""Force evaluations allowed to one run (a few seconds): past them a stiff scenario stops."""
 
 
 def run(system, t_end: float, steps: int, thin: int, options) -> Run:
@@ -44,9 +43,9 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     # 20 times per period of the law's fastest oscillation, whatever the step.
     scan = min(max_step, t_end / 200, system.time_scale / 20)
     core.solve(t_end, system.mass, law, q, series_t, series_f, *system.terms, branch, has_v0,
-               options.rtol, options.atol, max_step, scan, MAX_EVALUATIONS, grid, out_t, out_x, out_v, out_F, out_R,
-               out_mode, log_t, log_x, log_v, log_surface, log_from, log_to, log_F, energy,
-               counts, final)
+               options.rtol, options.atol, max_step, scan, MAX_EVALUATIONS, grid, out_t, out_x,
+               out_v, out_F, out_R, out_mode, log_t, log_x, log_v, log_surface, log_from,
+               log_to, log_F, energy, counts, final)
     k, n_events, evaluations, stop = (int(c) for c in counts)
     t_at, x_at, v_at = final
     if stop == core.TOO_MANY_EVENTS:
