@@ -207,3 +207,22 @@ def test_a_large_step_neither_misses_a_crossing_nor_the_end_of_a_sliding_mode():
         big = simulate(coarse, variant=variant, solver="events", rtol=1e-8, atol=1e-10)
         assert [e["surface"] for e in big.events] == [e["surface"] for e in fine.events]
         assert big.metrics["x_final"] == pytest.approx(fine.metrics["x_final"], abs=1e-6)
+
+
+def test_held_at_x_equals_L_where_the_relay_and_the_resistance_meet():
+    # Classic tyre friction (11.4 kN, always) against an exact implement (3.9 kN at most):
+    # beyond L the resistance pulls the aggregate back, behind it the relay pushes it on, in
+    # ever smaller crossings whose limit is rest on L (Filippov on x = L and v = 0 at once).
+    from tests.conftest import edited
+    from tilldyn import loads
+
+    scenario = loads(edited("paper-goriachkin", ("phi = 0.35", 'phi = 0.35\nvariant = "classic"')))
+    held = simulate(scenario, variant="exact", solver="events")
+    assert len(held.events) < 200
+    last = held.events[-1]
+    assert (last["surface"], last["after"], last["x"], last["v"]) == ("x = L", "stuck", 6.0, 0.0)
+    assert held.metrics["x_final"] == 6.0 and held.metrics["v_final"] == 0.0
+    assert np.all(held.x[held.t > last["t"]] == 6.0)
+    rk4 = simulate(scenario, variant="exact", steps=1_400_000, thin=1000)
+    assert rk4.metrics["x_final"] == pytest.approx(6.0, abs=1e-6)
+    assert abs(held.metrics["energy_residual"]) < 1e-8 * held.metrics["work_traction"]

@@ -125,6 +125,33 @@ def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, v
 
 
 @njit(cache=True)
+def held_at_L(t, tb, sm, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind2,
+              first, c, p, kind, R_lo, R_hi, R_eq):
+    """Whether the aggregate is held at rest on ``x = L``, and the traction that holds it.
+
+    Behind L the relay pushes it forward even against its full static resistance; beyond it
+    the resistance pushes it back even with the static parts helping: it can be nowhere else
+    (Filippov on the meeting of ``x = L`` and ``v = 0``). Returns ``(side, F_eq)``: side 0
+    while held, else the side of L to go to (+1 where it is no longer pushed back, -1 where
+    it is no longer pushed forward); `R_eq` gets each term's holding force [N].
+    """
+    F_behind, T_behind = forces(t, q[6], 0.0, tb, 1.0, sm, -1.0, law, q, series_t, series_f,
+                                C, variant, v_s, c1, c2, kind2, first, c, p, kind, R_hi)
+    F_beyond, T_beyond = forces(t, q[6], 0.0, tb, -1.0, sm, 1.0, law, q, series_t, series_f,
+                                C, variant, v_s, c1, c2, kind2, first, c, p, kind, R_lo)
+    a_behind = (F_behind - T_behind) / mass
+    a_beyond = (F_beyond - T_beyond) / mass
+    if a_beyond >= 0.0:
+        return 1.0, F_beyond
+    if a_behind <= 0.0:
+        return -1.0, F_behind
+    lam = -a_beyond / (a_behind - a_beyond)  # the share of the time behind L, in (0, 1)
+    for i in range(C.shape[0]):
+        R_eq[i] = lam * R_hi[i] + (1.0 - lam) * R_lo[i]
+    return 0.0, lam * F_behind + (1.0 - lam) * F_beyond
+
+
+@njit(cache=True)
 def _dense(theta, y0, y1, r3, r4, r5):
     """The DOPRI5 continuous extension at ``theta`` in [0, 1] of a step from y0 to y1."""
     return y0 + theta * ((y1 - y0) + (1.0 - theta) * (r3 + theta * (r4 + (1.0 - theta) * r5)))
@@ -205,6 +232,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     sv, sm, sl = 1.0, -1.0, -1.0  # at rest: above v = 0 (decided below), under v_min, behind L
     mode = STUCK if has_v0 else FORWARD  # at rest; without a switch at v = 0 it just moves
     sliding = False
+    held = False  # at rest on x = L, between the relay's push and the resistance
+    # Coming to rest this close to x = L (ten times the position tolerance) is resting on it.
+    near_L = 10.0 * (atol + rtol * abs(L))
     v_star = 0.0
     on = SURFACE_V0 if has_v0 else NONE  # the surface to decide on, if any
     arrived = START if has_v0 else NONE
@@ -216,6 +246,26 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             break
         piece_end = t_branch[branch] if branch < t_branch.shape[0] else t_end
         tb = 0.5 * (t + piece_end)
+
+        if on == SURFACE_V0 and relay and has_v0 and abs(x - L) <= near_L:
+            # At rest on L itself: the relay may push forward behind it and the resistance
+            # back beyond it, a train of ever smaller crossings whose limit is rest on L.
+            side, F_eq = held_at_L(t, tb, sm, mass, law, q, series_t, series_f, C, variant,
+                                   v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
+            n_rhs += 2
+            if side == 0.0:
+                if n_events == max_events:
+                    stop = TOO_MANY_EVENTS
+                    break
+                held, sliding = True, True
+                x, v, v_star = L, 0.0, 0.0
+                n_events, n_out = _switch(n_events, n_out, t, x, v, SURFACE_L, mode, STUCK, F_eq,
+                                          R_eq, log_t, log_x, log_v, log_surface, log_from,
+                                          log_to, log_F, out_t, out_x, out_v, out_F, out_R,
+                                          out_mode)
+                mode = STUCK
+                on = NONE
+                arrived = NONE
 
         if on != NONE:
             # On a surface in v: cross it, leave it, or slide along it.
@@ -266,6 +316,53 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
 
         if t >= t_end:
             break
+
+        if held:
+            # At rest on x = L: look, step by step, for the end of the hold, or a branch time.
+            t_a = t
+            leave = 0.0
+            while t_a < piece_end and n_rhs <= max_evaluations:
+                t_b = min(t_a + scan, piece_end)
+                leave, _ = held_at_L(t_b, tb, sm, mass, law, q, series_t, series_f, C, variant,
+                                     v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
+                n_rhs += 2
+                if leave != 0.0:
+                    lo, hi = t_a, t_b
+                    for _ in range(200):
+                        mid = 0.5 * (lo + hi)
+                        if mid <= lo or mid >= hi:
+                            break
+                        side, _ = held_at_L(mid, tb, sm, mass, law, q, series_t, series_f, C,
+                                            variant, v_s, c1, c2, kind2, first, c, p, kind,
+                                            R_lo, R_hi, R_eq)
+                        n_rhs += 2
+                        if side != 0.0:
+                            hi = mid
+                        else:
+                            lo = mid
+                    t_b = hi
+                while grid < n_grid and t_grid[grid] <= t_b:
+                    tg = t_grid[grid]
+                    if tg >= t_a:
+                        _, F_eq = held_at_L(tg, tb, sm, mass, law, q, series_t, series_f, C,
+                                            variant, v_s, c1, c2, kind2, first, c, p, kind,
+                                            R_lo, R_hi, R_eq)
+                        n_out = _record(n_out, tg, L, 0.0, F_eq, R_eq, STUCK, out_t, out_x,
+                                        out_v, out_F, out_R, out_mode)
+                    grid += 1
+                t_a = t_b
+                if leave != 0.0:
+                    break
+            t = t_a
+            if leave != 0.0:
+                held = False
+                sliding = False
+                sl = leave
+                on = SURFACE_V0  # at rest on one side of L now: stick there, or move off
+                arrived = SURFACE_L
+            elif t >= piece_end and branch < t_branch.shape[0]:
+                branch += 1
+            continue
 
         if sliding:
             # Along v = v_star, x moves at v_star: look, step by step, for the end of the
@@ -522,7 +619,12 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     # The last state, on the record.
     if stop == DONE and (n_out == 0 or out_t[n_out - 1] < t):
         tb = t
-        if sliding:
+        if held:
+            _, F_eq = held_at_L(t, tb, sm, mass, law, q, series_t, series_f, C, variant, v_s,
+                                c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
+            n_out = _record(n_out, t, x, v, F_eq, R_eq, mode, out_t, out_x, out_v, out_F,
+                            out_R, out_mode)
+        elif sliding:
             _, _, F_eq = filippov(SURFACE_V0 if v_star == 0.0 else SURFACE_VMIN, t, x, v, tb, sv,
                                   sm, sl, mass, law, q, series_t, series_f, C, variant, v_s,
                                   c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
