@@ -226,3 +226,21 @@ def test_held_at_x_equals_L_where_the_relay_and_the_resistance_meet():
     rk4 = simulate(scenario, variant="exact", steps=1_400_000, thin=1000)
     assert rk4.metrics["x_final"] == pytest.approx(6.0, abs=1e-6)
     assert abs(held.metrics["energy_residual"]) < 1e-8 * held.metrics["work_traction"]
+
+
+@pytest.mark.parametrize("variant", ["classic", "modified", "smooth", "exact"])
+def test_a_relay_switching_at_v_min_0_meets_the_static_switch_on_one_surface(variant):
+    # v_min = 0: the relay's ramp pushes at rest, its cruise (below the draft) brakes once
+    # moving. Exact and modified cannot start (they slide on v = 0, stuck); classic and
+    # smooth do, and agree with fine rk4 within its chattering.
+    from tests.conftest import edited
+    from tilldyn import loads
+
+    scenario = loads(edited("paper-goriachkin", ('v_min = "0.99 m/s"', 'v_min = "0 m/s"')))
+    events = simulate(scenario, variant=variant, solver="events")
+    assert len(events.events) < 10
+    if variant in ("modified", "exact"):
+        assert events.metrics["max_v"] == 0.0 and events.metrics["x_final"] == 0.0
+    else:
+        rk4 = simulate(scenario, variant=variant, steps=1_400_000, thin=1000)
+        assert events.metrics["x_final"] == pytest.approx(rk4.metrics["x_final"], abs=2e-3)

@@ -89,8 +89,8 @@ def forces(t, x, v, tb, sv, sm, sl, law, q, series_t, series_f, C, variant, v_s,
 
 
 @njit(cache=True)
-def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, variant, v_s,
-             c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq):
+def filippov(on, merged, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, variant,
+             v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq):
     """Both sides of surface `on` (``SURFACE_V0`` or ``SURFACE_VMIN``) at a point on it.
 
     Returns ``(a_lo, a_hi, F_eq)``: the accelerations below and above [m/s^2] (zero within
@@ -99,10 +99,12 @@ def filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t, series_f, C, v
     that combination [N].
     """
     if on == SURFACE_V0:
-        F_lo, T_lo = forces(t, x, v, tb, -1.0, sm, sl, law, q, series_t, series_f, C, variant,
-                            v_s, c1, c2, kind2, first, c, p, kind, R_lo)
-        F_hi, T_hi = forces(t, x, v, tb, 1.0, sm, sl, law, q, series_t, series_f, C, variant,
-                            v_s, c1, c2, kind2, first, c, p, kind, R_hi)
+        # With v_min = 0 the relay switches on v = 0 too: one surface, both switches.
+        sm_lo, sm_hi = (-1.0, 1.0) if merged else (sm, sm)
+        F_lo, T_lo = forces(t, x, v, tb, -1.0, sm_lo, sl, law, q, series_t, series_f, C,
+                            variant, v_s, c1, c2, kind2, first, c, p, kind, R_lo)
+        F_hi, T_hi = forces(t, x, v, tb, 1.0, sm_hi, sl, law, q, series_t, series_f, C,
+                            variant, v_s, c1, c2, kind2, first, c, p, kind, R_hi)
     else:
         F_lo, T_lo = forces(t, x, v, tb, sv, -1.0, sl, law, q, series_t, series_f, C, variant,
                             v_s, c1, c2, kind2, first, c, p, kind, R_lo)
@@ -219,6 +221,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     R_eq = np.empty(n)
     relay = law == codes.RELAY
     v_min, L = q[3], q[6]
+    merged = relay and has_v0 and v_min == 0.0  # v = 0 and v = v_min are one surface
     max_events = log_t.shape[0]
     n_grid = t_grid.shape[0]
     n_out = 0
@@ -236,6 +239,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
     # Coming to rest this close to x = L (ten times the position tolerance) is resting on it.
     near_L = 10.0 * (atol + rtol * abs(L))
     v_star = 0.0
+    slide_on = SURFACE_V0  # the surface it slides along
     on = SURFACE_V0 if has_v0 else NONE  # the surface to decide on, if any
     arrived = START if has_v0 else NONE
     h = min(max_step, 1e-3 * t_end)
@@ -269,14 +273,14 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
 
         if on != NONE:
             # On a surface in v: cross it, leave it, or slide along it.
-            a_lo, a_hi, F_eq = filippov(on, t, x, v, tb, sv, sm, sl, mass, law, q, series_t,
+            a_lo, a_hi, F_eq = filippov(on, merged, t, x, v, tb, sv, sm, sl, mass, law, q, series_t,
                                         series_f, C, variant, v_s, c1, c2, kind2, first, c,
                                         p, kind, R_lo, R_hi, R_eq)
             n_rhs += 2
             before = mode
-            if a_lo > 0.0 and a_hi > 0.0:
+            if a_hi > 0.0 and a_lo >= 0.0:
                 side = 1.0
-            elif a_lo < 0.0 and a_hi < 0.0:
+            elif a_lo < 0.0 and a_hi <= 0.0:
                 side = -1.0
             elif a_lo >= 0.0 >= a_hi:
                 side = 0.0
@@ -285,10 +289,13 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             sliding = side == 0.0
             if sliding:
                 v_star = 0.0 if on == SURFACE_V0 else v_min
+                slide_on = on
                 v = v_star
                 mode = STUCK if on == SURFACE_V0 else SLIDING
             elif on == SURFACE_V0:
                 sv = side
+                if merged:
+                    sm = side
                 mode = FORWARD if side > 0 else BACKWARD
             else:
                 sm = side
@@ -367,7 +374,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
         if sliding:
             # Along v = v_star, x moves at v_star: look, step by step, for the end of the
             # sliding set; stop at the next branch time, or at x = L.
-            on_s = SURFACE_V0 if v_star == 0.0 else SURFACE_VMIN
+            on_s = slide_on
             t_stop = piece_end
             if relay and sl < 0 and v_star > 0.0:
                 t_stop = min(t_stop, t + (L - x) / v_star)
@@ -376,8 +383,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             leave = 0.0
             while t_a < t_stop and n_rhs <= max_evaluations:
                 t_b = min(t_a + scan, t_stop)
-                a_lo, a_hi, _ = filippov(on_s, t_b, x0 + v_star * (t_b - t0), v_star, tb, sv,
-                                         sm, sl, mass, law, q, series_t, series_f, C, variant,
+                a_lo, a_hi, _ = filippov(on_s, merged, t_b, x0 + v_star * (t_b - t0), v_star, tb,
+                                         sv, sm, sl, mass, law, q, series_t, series_f, C, variant,
                                          v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
                 n_rhs += 2
                 if a_hi > 0.0 or a_lo < 0.0:
@@ -387,10 +394,10 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                         mid = 0.5 * (lo + hi)
                         if mid <= lo or mid >= hi:
                             break
-                        a_lo, a_hi, _ = filippov(on_s, mid, x0 + v_star * (mid - t0), v_star,
-                                                 tb, sv, sm, sl, mass, law, q, series_t,
-                                                 series_f, C, variant, v_s, c1, c2, kind2,
-                                                 first, c, p, kind, R_lo, R_hi, R_eq)
+                        a_lo, a_hi, _ = filippov(on_s, merged, mid, x0 + v_star * (mid - t0),
+                                                 v_star, tb, sv, sm, sl, mass, law, q, series_t,
+                                                 series_f, C, variant, v_s, c1, c2, kind2, first,
+                                                 c, p, kind, R_lo, R_hi, R_eq)
                         n_rhs += 2
                         if (a_hi > 0.0) if leave > 0 else (a_lo < 0.0):
                             hi = mid
@@ -399,7 +406,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                     t_b = hi
                 # The record inside [t_a, t_b], and the energy (the sliding speed is constant).
                 tm = 0.5 * (t_a + t_b)
-                _, _, F_eq = filippov(on_s, tm, x0 + v_star * (tm - t0), v_star, tb, sv, sm,
+                _, _, F_eq = filippov(on_s, merged, tm, x0 + v_star * (tm - t0), v_star, tb, sv, sm,
                                       sl, mass, law, q, series_t, series_f, C, variant, v_s,
                                       c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
                 n_rhs += 2
@@ -410,10 +417,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                     tg = t_grid[grid]
                     if tg >= t_a:
                         xg = x0 + v_star * (tg - t0)
-                        _, _, F_eq = filippov(on_s, tg, xg, v_star, tb, sv, sm, sl, mass, law,
-                                              q, series_t, series_f, C, variant, v_s, c1,
-                                              c2, kind2, first, c, p, kind, R_lo, R_hi,
-                                              R_eq)
+                        _, _, F_eq = filippov(on_s, merged, tg, xg, v_star, tb, sv, sm, sl, mass,
+                                              law, q, series_t, series_f, C, variant, v_s, c1, c2,
+                                              kind2, first, c, p, kind, R_lo, R_hi, R_eq)
                         n_out = _record(n_out, tg, xg, v_star, F_eq, R_eq, mode, out_t,
                                         out_x, out_v, out_F, out_R, out_mode)
                     grid += 1
@@ -425,6 +431,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                 sliding = False
                 if on_s == SURFACE_V0:
                     sv = leave
+                    if merged:
+                        sm = leave
                     mode_new = FORWARD if leave > 0 else BACKWARD
                 else:
                     sm = leave
@@ -513,6 +521,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             hit = NONE
             for which in range(3):
                 if (which == SURFACE_V0 and not has_v0) or (which != SURFACE_V0 and not relay):
+                    continue
+                if which == SURFACE_VMIN and merged:
                     continue
                 side = sv if which == SURFACE_V0 else (sm if which == SURFACE_VMIN else sl)
                 band = atol + rtol * (abs(v_min) if which == SURFACE_VMIN else
@@ -625,9 +635,9 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             n_out = _record(n_out, t, x, v, F_eq, R_eq, mode, out_t, out_x, out_v, out_F,
                             out_R, out_mode)
         elif sliding:
-            _, _, F_eq = filippov(SURFACE_V0 if v_star == 0.0 else SURFACE_VMIN, t, x, v, tb, sv,
-                                  sm, sl, mass, law, q, series_t, series_f, C, variant, v_s,
-                                  c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
+            _, _, F_eq = filippov(slide_on, merged, t, x, v,
+                                  tb, sv, sm, sl, mass, law, q, series_t, series_f, C, variant,
+                                  v_s, c1, c2, kind2, first, c, p, kind, R_lo, R_hi, R_eq)
             n_out = _record(n_out, t, x, v, F_eq, R_eq, mode, out_t, out_x, out_v, out_F,
                             out_R, out_mode)
         else:
