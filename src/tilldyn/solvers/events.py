@@ -51,8 +51,8 @@ def run(system, t_end: float, steps: int, thin: int, options) -> Run:
     if stop == core.TOO_MANY_EVENTS:
         raise RunError(f"more than {max_events} switches before t = {t_at:.6g} s (x = "
                        f"{x_at:.6g} m, v = {v_at:.6g} m/s); if they crowd there, the motion "
-                       "slides on two surfaces at once, which this solver does not follow; "
-                       "else raise [simulation] max_events")
+                       "may slide where this solver cannot follow it; else raise [simulation] "
+                       "max_events")
     if stop == core.TOO_MANY_EVALUATIONS:
         raise RunError(f"more than {MAX_EVALUATIONS} force evaluations by t = {t_at:.6g} s: the "
                        "step is held small there, a stiff scenario (a smooth speed scale or a "
