@@ -88,8 +88,8 @@ def simulate(scenario: Scenario, *, variant: str | None = None, solver: str | No
     system = System.build(scenario, variant)
     try:
         run = SOLVERS[solver](system, float(t_end), int(steps), int(thin), options)
-    except RunError as error:
-        raise RunError(f"{scenario.source}: {error}") from None
+    except (InputError, RunError) as error:
+        raise type(error)(f"{scenario.source}: {error}") from None
     metrics = compute(run.t, run.x, run.v, run.F[:-1], run.work, run.dissipated, system.mass,
                       system.names)
     keep = slice(None) if run.keep is None else run.keep
