@@ -154,6 +154,14 @@ def held_at_L(t, tb, sm, mass, law, q, series_t, series_f, C, variant, v_s, c1, 
 
 
 @njit(cache=True)
+def _take_side(on, side, merged, sv, sm):
+    """The sides ``(sv, sm)`` and the mode after leaving surface `on` to `side` (+-1)."""
+    if on == SURFACE_V0:
+        return side, (side if merged else sm), (FORWARD if side > 0 else BACKWARD)
+    return sv, side, FORWARD
+
+
+@njit(cache=True)
 def _dense(theta, y0, y1, r3, r4, r5):
     """The DOPRI5 continuous extension at ``theta`` in [0, 1] of a step from y0 to y1."""
     return y0 + theta * ((y1 - y0) + (1.0 - theta) * (r3 + theta * (r4 + (1.0 - theta) * r5)))
@@ -292,14 +300,8 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
                 slide_on = on
                 v = v_star
                 mode = STUCK if on == SURFACE_V0 else SLIDING
-            elif on == SURFACE_V0:
-                sv = side
-                if merged:
-                    sm = side
-                mode = FORWARD if side > 0 else BACKWARD
             else:
-                sm = side
-                mode = FORWARD
+                sv, sm, mode = _take_side(on, side, merged, sv, sm)
             # A measured series' knots bound pieces but switch nothing: they are not logged.
             quiet = law == codes.SERIES and arrived == SURFACE_TIME and mode == before
             if n_events == max_events and not quiet:
@@ -429,14 +431,7 @@ def solve(t_end, mass, law, q, series_t, series_f, C, variant, v_s, c1, c2, kind
             t, x, v = t_a, x0 + v_star * (t_a - t0), v_star
             if leave != 0.0:
                 sliding = False
-                if on_s == SURFACE_V0:
-                    sv = leave
-                    if merged:
-                        sm = leave
-                    mode_new = FORWARD if leave > 0 else BACKWARD
-                else:
-                    sm = leave
-                    mode_new = FORWARD
+                sv, sm, mode_new = _take_side(on_s, leave, merged, sv, sm)
                 if n_events == max_events:
                     stop = TOO_MANY_EVENTS
                     break
